@@ -1,0 +1,38 @@
+/**
+ * procanim: 2D procedural animation for web games.
+ *
+ * The core entry point: math, IK solvers, the motion director and the physics adapter interface. It imports no
+ * renderer, no physics engine and no DOM, so it runs in a page, a web worker and Node alike. Physics engines
+ * plug in through `procanim/planck` (or an adapter of your own); game AI lives in `procanim/ai`.
+ *
+ * @packageDocumentation
+ */
+
+// math
+export { angleDelta, clamp, lerpAngle, wrapAngle } from './math/angle';
+export { mulberry32, type RandomFn, randomRange } from './math/random';
+export {
+  add,
+  addScaled,
+  copy,
+  cross,
+  distance,
+  distanceSq,
+  dot,
+  isFiniteVec,
+  length,
+  lerp,
+  normalize,
+  rotate,
+  scale,
+  set,
+  sub,
+  type Vec2Like,
+  vec2,
+} from './math/Vec2';
+
+// ik
+
+// motion
+
+// physics
