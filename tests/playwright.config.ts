@@ -2,6 +2,8 @@ import { defineConfig } from '@playwright/test';
 import { findChromium } from './browser';
 
 const executablePath = findChromium();
+// E2E_PORT lets two checkouts (or two people) run the suite side by side.
+const port = Number(process.env.E2E_PORT ?? 4173);
 
 // The end-to-end tests play the built game (`vite preview`) in Chromium with Pixi's canvas renderer, which
 // holds 60 fps headless where software WebGL does not.
@@ -15,15 +17,15 @@ export default defineConfig({
   timeout: 60_000,
   reporter: process.env.CI ? [['list']] : [['list']],
   use: {
-    baseURL: 'http://localhost:4173',
+    baseURL: `http://localhost:${port}`,
     viewport: { width: 1280, height: 720 },
     launchOptions: executablePath ? { executablePath } : {},
   },
   projects: [{ name: 'chromium', use: { browserName: 'chromium' } }],
   webServer: {
-    command: 'npx vite preview --port 4173 --strictPort',
+    command: `npx vite preview --port ${port} --strictPort`,
     cwd: '..',
-    url: 'http://localhost:4173',
+    url: `http://localhost:${port}`,
     reuseExistingServer: !process.env.CI,
     timeout: 60_000,
   },

@@ -36,3 +36,4 @@ export {
 // motion
 
 // physics
+export { createRayHit, type PhysicsAdapter, type QueryFilter, type RayHit } from './physics/PhysicsAdapter';
