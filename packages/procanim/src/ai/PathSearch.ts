@@ -1,0 +1,334 @@
+/**
+ * A* over a {@link Grid} on typed arrays: a binary heap indexed by cell, and generation stamps so that nothing is
+ * cleared or cloned between searches. One search can be spread over frames with a node budget and cancelled.
+ */
+import type { Grid } from './Grid';
+import type { GridPath } from './GridPath';
+import { smoothPath } from './smoothPath';
+
+/** State of a {@link PathSearch}. */
+export const SearchStatus = {
+  /** Nothing started yet. */
+  Idle: 0,
+  /** The open set is not exhausted; call `step` again. */
+  Running: 1,
+  /** The goal was reached; read it with `writePath`. */
+  Found: 2,
+  /** The goal cannot be reached (blocked, off the grid, in another component, or the open set ran dry). */
+  NoPath: 3,
+  /** `cancel()` was called. */
+  Cancelled: 4,
+} as const;
+export type SearchStatus = (typeof SearchStatus)[keyof typeof SearchStatus];
+
+/** Distance estimates; each one never overestimates under the movement it is allowed with. */
+export type Heuristic = 'octile' | 'manhattan' | 'euclidean' | 'none';
+
+/** Options of a search. */
+export interface PathOptions {
+  /** 4 = straight steps only; 8 = diagonals too (never cutting a blocked corner). [default: 8] */
+  connectivity?: 4 | 8;
+  /**
+   * Estimate of the remaining cost. `manhattan` overestimates with diagonals, so it is refused with
+   * `connectivity: 8`. [default: 'octile' for 8-way, 'manhattan' for 4-way]
+   */
+  heuristic?: Heuristic;
+  /** Replace the cell-centre waypoints with string-pulled corners (grid line of sight). [default: false] */
+  smooth?: boolean;
+}
+
+const SQRT2 = Math.SQRT2;
+const HEURISTICS: readonly Heuristic[] = ['octile', 'manhattan', 'euclidean', 'none'];
+
+/**
+ * A reusable A* search over one grid. Its arrays are sized to the grid once; each search bumps a generation
+ * stamp instead of clearing them.
+ *
+ * @example
+ * const search = new PathSearch(grid);
+ * search.start(0, 0, 40, 12);
+ * // each frame:
+ * if (search.step(2000) === SearchStatus.Found) search.writePath(path);
+ */
+export class PathSearch {
+  readonly grid: Grid;
+  /** Current state. */
+  status: SearchStatus = SearchStatus.Idle;
+  /** Nodes expanded since `start`. */
+  expanded = 0;
+  private readonly g: Float64Array;
+  private readonly f: Float64Array;
+  private readonly parent: Int32Array;
+  private readonly stamp: Uint32Array;
+  private readonly heap: Int32Array;
+  private readonly heapPos: Int32Array;
+  private heapSize = 0;
+  private gen = 0;
+  private startCell = -1;
+  private goalCell = -1;
+  private gx = 0;
+  private gy = 0;
+  private eight = true;
+  private heuristic = 0;
+  private smooth = false;
+  private version = -1;
+
+  constructor(grid: Grid) {
+    this.grid = grid;
+    const n = grid.walk.length;
+    this.g = new Float64Array(n);
+    this.f = new Float64Array(n);
+    this.parent = new Int32Array(n);
+    this.stamp = new Uint32Array(n);
+    this.heap = new Int32Array(n);
+    this.heapPos = new Int32Array(n);
+  }
+
+  /**
+   * Begins a search from cell (sx, sy) to cell (gx, gy). Returns `NoPath` at once, without expanding a node, when
+   * either cell is blocked, off the grid, or the two lie in different connected components.
+   * @throws RangeError for invalid options (a programming error, caught on the first call).
+   */
+  start(sx: number, sy: number, gx: number, gy: number, options: PathOptions = {}): SearchStatus {
+    const connectivity = options.connectivity ?? 8;
+    if (connectivity !== 4 && connectivity !== 8)
+      throw new RangeError(`PathSearch: connectivity must be 4 or 8, got ${String(connectivity)}`);
+    const heuristic = options.heuristic ?? (connectivity === 8 ? 'octile' : 'manhattan');
+    const code = HEURISTICS.indexOf(heuristic);
+    if (code < 0) throw new RangeError(`PathSearch: unknown heuristic "${String(heuristic)}"`);
+    if (heuristic === 'manhattan' && connectivity === 8)
+      throw new RangeError(
+        'PathSearch: heuristic "manhattan" overestimates with connectivity 8; use "octile"',
+      );
+    this.eight = connectivity === 8;
+    this.heuristic = code;
+    this.smooth = options.smooth === true;
+    this.expanded = 0;
+    this.heapSize = 0;
+    const grid = this.grid;
+    this.version = grid.version;
+    const sc = grid.componentOf(sx, sy);
+    if (sc < 0 || sc !== grid.componentOf(gx, gy)) {
+      this.startCell = this.goalCell = -1;
+      this.status = SearchStatus.NoPath;
+      return this.status;
+    }
+    this.gx = gx + 1;
+    this.gy = gy + 1;
+    this.startCell = (sy + 1) * grid.stride + sx + 1;
+    this.goalCell = (gy + 1) * grid.stride + gx + 1;
+    this.restart();
+    return this.status;
+  }
+
+  /** Stops the current search; `step` then does nothing until the next `start`. */
+  cancel(): void {
+    if (this.status === SearchStatus.Running) this.status = SearchStatus.Cancelled;
+    this.heapSize = 0;
+  }
+
+  /**
+   * Expands at most `budget` nodes. Returns `Running` when the budget ran out first. If the grid changed since
+   * `start`, the search starts over on the new cells (a path from stale cells could cross a new wall).
+   */
+  step(budget = Number.POSITIVE_INFINITY): SearchStatus {
+    if (this.status !== SearchStatus.Running) return this.status;
+    if (this.grid.version !== this.version) {
+      const sc = this.grid.stride;
+      const s = this.startCell;
+      const g = this.goalCell;
+      return this.start((s % sc) - 1, ((s / sc) | 0) - 1, (g % sc) - 1, ((g / sc) | 0) - 1, this.options());
+    }
+    const { walk, cost, stride } = this.grid;
+    const { g, stamp } = this;
+    const closed = this.gen + 1;
+    const goal = this.goalCell;
+    const eight = this.eight;
+    let left = budget;
+    while (this.heapSize > 0) {
+      if (left <= 0) return SearchStatus.Running;
+      const cur = this.pop();
+      stamp[cur] = closed;
+      if (cur === goal) {
+        this.status = SearchStatus.Found;
+        return this.status;
+      }
+      left--;
+      this.expanded++;
+      const gc = g[cur]!;
+      const w = cur - 1;
+      const e = cur + 1;
+      const n = cur - stride;
+      const s = cur + stride;
+      const ww = walk[w] === 1;
+      const we = walk[e] === 1;
+      const wn = walk[n] === 1;
+      const ws = walk[s] === 1;
+      if (ww) this.relax(w, gc + cost[w]!, cur);
+      if (we) this.relax(e, gc + cost[e]!, cur);
+      if (wn) this.relax(n, gc + cost[n]!, cur);
+      if (ws) this.relax(s, gc + cost[s]!, cur);
+      if (eight) {
+        // A diagonal step needs both straight neighbours open: no corner cutting.
+        if (wn && ww && walk[n - 1] === 1) this.relax(n - 1, gc + SQRT2 * cost[n - 1]!, cur);
+        if (wn && we && walk[n + 1] === 1) this.relax(n + 1, gc + SQRT2 * cost[n + 1]!, cur);
+        if (ws && ww && walk[s - 1] === 1) this.relax(s - 1, gc + SQRT2 * cost[s - 1]!, cur);
+        if (ws && we && walk[s + 1] === 1) this.relax(s + 1, gc + SQRT2 * cost[s + 1]!, cur);
+      }
+    }
+    this.status = SearchStatus.NoPath;
+    return this.status;
+  }
+
+  /**
+   * Writes the found path into `out` (cells, cost and waypoints), or clears `out` when there is none.
+   * Allocates only if `out` must grow.
+   */
+  writePath(out: GridPath): GridPath {
+    out.clear();
+    if (this.status !== SearchStatus.Found) return out;
+    const { parent } = this;
+    const grid = this.grid;
+    const { stride, width } = grid;
+    let n = 1;
+    for (let c = this.goalCell; c !== this.startCell; c = parent[c]!) n++;
+    out.reserve(n);
+    let i = n;
+    for (let c = this.goalCell; ; c = parent[c]!) {
+      const y = ((c / stride) | 0) - 1;
+      out.cells[--i] = y * width + (c % stride) - 1;
+      if (c === this.startCell) break;
+    }
+    out.found = true;
+    out.length = n;
+    out.cost = this.g[this.goalCell]!;
+    if (this.smooth) smoothPath(grid, out);
+    else {
+      const half = 0.5 * grid.cellSize;
+      for (let k = 0; k < n; k++) {
+        const c = out.cells[k]!;
+        const y = (c / width) | 0;
+        out.waypoints[k * 2] = grid.originX + (c - y * width) * grid.cellSize + half;
+        out.waypoints[k * 2 + 1] = grid.originY + y * grid.cellSize + half;
+      }
+      out.waypointCount = n;
+    }
+    return out;
+  }
+
+  private options(): PathOptions {
+    return { connectivity: this.eight ? 8 : 4, heuristic: HEURISTICS[this.heuristic], smooth: this.smooth };
+  }
+
+  private restart(): void {
+    // Two stamps per generation: gen = open (seen), gen + 1 = closed. Wrap-around clears once per 2³¹ searches.
+    this.gen += 2;
+    if (this.gen >= 0xfffffff0) {
+      this.stamp.fill(0);
+      this.gen = 2;
+    }
+    const s = this.startCell;
+    this.stamp[s] = this.gen;
+    this.g[s] = 0;
+    this.f[s] = this.h(s);
+    this.parent[s] = s;
+    this.heapSize = 0;
+    this.push(s);
+    this.status = SearchStatus.Running;
+  }
+
+  private h(c: number): number {
+    const stride = this.grid.stride;
+    const y = (c / stride) | 0;
+    const dx = Math.abs(c - y * stride - this.gx);
+    const dy = Math.abs(y - this.gy);
+    switch (this.heuristic) {
+      case 0: // octile: min(dx, dy) diagonal steps of √2, the rest straight
+        return dx + dy + (SQRT2 - 2) * Math.min(dx, dy);
+      case 1:
+        return dx + dy;
+      case 2:
+        return Math.sqrt(dx * dx + dy * dy);
+      default:
+        return 0;
+    }
+  }
+
+  private relax(c: number, ng: number, from: number): void {
+    const st = this.stamp[c]!;
+    const gen = this.gen;
+    if (st === gen) {
+      const old = this.g[c]!;
+      if (ng >= old) return;
+      this.g[c] = ng;
+      this.f[c] = this.f[c]! - (old - ng);
+      this.parent[c] = from;
+      this.up(this.heapPos[c]!);
+    } else if (st !== gen + 1) {
+      this.stamp[c] = gen;
+      this.g[c] = ng;
+      this.f[c] = ng + this.h(c);
+      this.parent[c] = from;
+      this.push(c);
+    }
+  }
+
+  /** Heap order: lower f first; on equal f the deeper node (larger g) first, which ends searches sooner. */
+  private less(a: number, b: number): boolean {
+    const fa = this.f[a]!;
+    const fb = this.f[b]!;
+    return fa < fb || (fa === fb && this.g[a]! > this.g[b]!);
+  }
+
+  private push(c: number): void {
+    const i = this.heapSize++;
+    this.heap[i] = c;
+    this.heapPos[c] = i;
+    this.up(i);
+  }
+
+  private pop(): number {
+    const heap = this.heap;
+    const top = heap[0]!;
+    const last = heap[--this.heapSize]!;
+    if (this.heapSize > 0) {
+      heap[0] = last;
+      this.heapPos[last] = 0;
+      this.down(0);
+    }
+    return top;
+  }
+
+  private up(i: number): void {
+    const { heap, heapPos } = this;
+    const c = heap[i]!;
+    while (i > 0) {
+      const p = (i - 1) >> 1;
+      const pc = heap[p]!;
+      if (!this.less(c, pc)) break;
+      heap[i] = pc;
+      heapPos[pc] = i;
+      i = p;
+    }
+    heap[i] = c;
+    heapPos[c] = i;
+  }
+
+  private down(i: number): void {
+    const { heap, heapPos } = this;
+    const size = this.heapSize;
+    const c = heap[i]!;
+    for (;;) {
+      let k = 2 * i + 1;
+      if (k >= size) break;
+      if (k + 1 < size && this.less(heap[k + 1]!, heap[k]!)) k++;
+      const kc = heap[k]!;
+      if (!this.less(kc, c)) break;
+      heap[i] = kc;
+      heapPos[kc] = i;
+      i = k;
+    }
+    heap[i] = c;
+    heapPos[c] = i;
+  }
+}

@@ -1,0 +1,197 @@
+import { readFileSync } from 'node:fs';
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import { findPath } from '../findPath';
+import { Grid } from '../Grid';
+import { GridPath } from '../GridPath';
+import { hasLineOfSight } from '../gridLine';
+import { PathSearch, SearchStatus } from '../PathSearch';
+import { dijkstra, mazeGrid, randomGrid } from './gridFixtures';
+
+/** Checks every step of a path: adjacent, walkable, no corner cut; returns the summed step cost. */
+function walkPath(grid: Grid, path: GridPath, eight: boolean): number {
+  let cost = 0;
+  for (let i = 0; i < path.length; i++) {
+    const c = path.cells[i]!;
+    const x = c % grid.width;
+    const y = (c / grid.width) | 0;
+    expect(grid.isWalkable(x, y)).toBe(true);
+    if (i === 0) continue;
+    const p = path.cells[i - 1]!;
+    const dx = x - (p % grid.width);
+    const dy = y - ((p / grid.width) | 0);
+    expect(Math.max(Math.abs(dx), Math.abs(dy))).toBe(1);
+    if (dx !== 0 && dy !== 0) {
+      expect(eight).toBe(true);
+      // the two cells beside a diagonal step must both be open
+      expect(grid.isWalkable(x - dx, y)).toBe(true);
+      expect(grid.isWalkable(x, y - dy)).toBe(true);
+    }
+    cost += (dx !== 0 && dy !== 0 ? Math.SQRT2 : 1) * grid.getCost(x, y);
+  }
+  return cost;
+}
+
+const gridArb = fc.record({
+  width: fc.integer({ min: 1, max: 24 }),
+  height: fc.integer({ min: 1, max: 24 }),
+  density: fc.double({ min: 0, max: 0.45, noNaN: true }),
+  seed: fc.integer(),
+  maze: fc.boolean(),
+  eight: fc.boolean(),
+  picks: fc.array(fc.tuple(fc.nat(), fc.nat(), fc.nat(), fc.nat()), { minLength: 1, maxLength: 6 }),
+});
+
+describe('findPath', () => {
+  it('finds paths as short as a Dijkstra reference on random and maze grids, never cutting corners', () => {
+    fc.assert(
+      fc.property(gridArb, ({ width, height, density, seed, maze, eight, picks }) => {
+        const grid = maze ? mazeGrid(width, height, seed) : randomGrid(width, height, density, seed);
+        const path = new GridPath(1);
+        for (const [a, b, c, d] of picks) {
+          const sx = a % width;
+          const sy = b % height;
+          const gx = c % width;
+          const gy = d % height;
+          const ref = dijkstra(grid, sx, sy, eight)[gy * width + gx]!;
+          findPath(grid, { x: sx, y: sy }, { x: gx, y: gy }, { connectivity: eight ? 8 : 4 }, path);
+          if (!Number.isFinite(ref)) {
+            expect(path.found).toBe(false);
+            continue;
+          }
+          expect(path.found).toBe(true);
+          expect(path.cost).toBeCloseTo(ref, 9);
+          expect(walkPath(grid, path, eight)).toBeCloseTo(ref, 9);
+          expect(path.cells[0]).toBe(sy * width + sx);
+          expect(path.cells[path.length - 1]).toBe(gy * width + gx);
+        }
+      }),
+      { numRuns: 300 },
+    );
+  });
+
+  it('stays shortest with per-cell costs', () => {
+    fc.assert(
+      fc.property(
+        fc.integer(),
+        fc.integer({ min: 2, max: 20 }),
+        fc.integer({ min: 2, max: 20 }),
+        (seed, w, h) => {
+          const grid = randomGrid(w, h, 0.2, seed);
+          for (let i = 0; i < w * h; i += 3) grid.setCost(i % w, (i / w) | 0, 1 + ((i * 7919 + seed) % 5));
+          const ref = dijkstra(grid, 0, 0, true)[w * h - 1]!;
+          const path = findPath(grid, { x: 0, y: 0 }, { x: w - 1, y: h - 1 });
+          expect(path.found).toBe(Number.isFinite(ref));
+          if (path.found) expect(walkPath(grid, path, true)).toBeCloseTo(ref, 9);
+        },
+      ),
+      { numRuns: 150 },
+    );
+  });
+
+  it('reproduces all 160 MovingAI arena scenarios to 1e-4', () => {
+    const map = readFileSync(new URL('./fixtures/arena.map', import.meta.url), 'utf8')
+      .trim()
+      .split('\n');
+    const rows = map.slice(map.indexOf('map') + 1).map((r) => r.trim());
+    const grid = Grid.fromRows(rows, {}, '.G');
+    expect(grid.width).toBe(49);
+    expect(grid.height).toBe(49);
+    const lines = readFileSync(new URL('./fixtures/arena.map.scen', import.meta.url), 'utf8')
+      .trim()
+      .split('\n');
+    const scenarios = lines.slice(1).map((l) => l.split('\t'));
+    expect(scenarios).toHaveLength(160);
+    const path = new GridPath();
+    for (const s of scenarios) {
+      const [sx, sy, gx, gy, optimal] = [4, 5, 6, 7, 8].map((i) => Number(s[i]));
+      findPath(grid, { x: sx!, y: sy! }, { x: gx!, y: gy! }, {}, path);
+      expect(path.found).toBe(true);
+      expect(Math.abs(path.cost - optimal!)).toBeLessThan(1e-4);
+    }
+  });
+
+  it('answers a blocked or walled-off goal without expanding a node', () => {
+    const grid = Grid.fromRows(['.....#...', '.....#.#.', '.....#...']);
+    const search = new PathSearch(grid);
+    expect(search.start(0, 0, 7, 1)).toBe(SearchStatus.NoPath);
+    expect(search.expanded).toBe(0);
+    expect(search.start(0, 0, 8, 1)).toBe(SearchStatus.NoPath);
+    expect(search.start(0, 0, 99, 1)).toBe(SearchStatus.NoPath);
+    expect(search.start(Number.NaN, 0, 1, 1)).toBe(SearchStatus.NoPath);
+    expect(findPath(grid, { x: 0, y: 0 }, { x: 8, y: 2 }).found).toBe(false);
+    // opening the wall joins the components again
+    grid.setWalkable(5, 1, true);
+    expect(findPath(grid, { x: 0, y: 0 }, { x: 8, y: 2 }).found).toBe(true);
+  });
+
+  it('does not squeeze diagonally between two blocked corners', () => {
+    const grid = Grid.fromRows(['.#', '#.']);
+    expect(findPath(grid, { x: 0, y: 0 }, { x: 1, y: 1 }).found).toBe(false);
+    expect(hasLineOfSight(grid, 0.5, 0.5, 1.5, 1.5)).toBe(false);
+  });
+
+  it('spreads a search over several budgeted steps with the same result, and can cancel', () => {
+    const grid = mazeGrid(41, 31, 3);
+    const whole = findPath(grid, { x: 0, y: 0 }, { x: 40, y: 30 });
+    const search = new PathSearch(grid);
+    search.start(0, 0, 40, 30);
+    let calls = 0;
+    while (search.step(25) === SearchStatus.Running) calls++;
+    expect(calls).toBeGreaterThan(3);
+    expect(search.status).toBe(SearchStatus.Found);
+    expect(search.writePath(new GridPath()).cost).toBeCloseTo(whole.cost, 12);
+    search.start(0, 0, 40, 30);
+    search.step(10);
+    search.cancel();
+    expect(search.step(1e9)).toBe(SearchStatus.Cancelled);
+    expect(search.writePath(new GridPath()).found).toBe(false);
+  });
+
+  it('restarts a running search on the new cells when the grid changes mid-search', () => {
+    const grid = Grid.fromRows(['.....', '.....', '.....']);
+    const search = new PathSearch(grid);
+    search.start(0, 1, 4, 1);
+    search.step(1);
+    for (let y = 0; y < 3; y++) grid.setWalkable(2, y, false);
+    expect(search.step()).toBe(SearchStatus.NoPath);
+  });
+
+  it('string-pulls waypoints into straight segments that keep line of sight', () => {
+    const grid = Grid.fromRows(['..........', '..........', '....##....', '....##....', '..........'], {
+      cellSize: 2,
+      originX: 10,
+    });
+    const path = findPath(grid, { x: 0, y: 0 }, { x: 9, y: 4 }, { smooth: true });
+    expect(path.found).toBe(true);
+    expect(path.waypointCount).toBeLessThan(path.length);
+    expect(path.waypointX(0)).toBe(11);
+    expect(path.waypointY(path.waypointCount - 1)).toBe(9);
+    for (let i = 1; i < path.waypointCount; i++)
+      expect(
+        hasLineOfSight(
+          grid,
+          path.waypointX(i - 1),
+          path.waypointY(i - 1),
+          path.waypointX(i),
+          path.waypointY(i),
+        ),
+      ).toBe(true);
+  });
+
+  it('refuses a heuristic that would overestimate', () => {
+    const grid = new Grid(3, 3);
+    expect(() => findPath(grid, { x: 0, y: 0 }, { x: 2, y: 2 }, { heuristic: 'manhattan' })).toThrow(
+      /overestimates/,
+    );
+  });
+
+  it('reuses the caller path object without growing it once large enough', () => {
+    const grid = randomGrid(30, 20, 0.2, 9);
+    const path = new GridPath(200);
+    const cells = path.cells;
+    findPath(grid, { x: 0, y: 0 }, { x: 29, y: 19 }, {}, path);
+    findPath(grid, { x: 29, y: 0 }, { x: 0, y: 19 }, {}, path);
+    expect(path.cells).toBe(cells);
+  });
+});
