@@ -36,4 +36,5 @@ export {
 // motion
 
 // physics
+export { MemoryAdapter, MemoryShape, type MemoryShapeOptions } from './physics/MemoryAdapter';
 export { createRayHit, type PhysicsAdapter, type QueryFilter, type RayHit } from './physics/PhysicsAdapter';

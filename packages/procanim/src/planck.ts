@@ -4,4 +4,4 @@
  *
  * @packageDocumentation
  */
-export {};
+export { PlanckAdapter, type PlanckAdapterDef } from './planck/PlanckAdapter';

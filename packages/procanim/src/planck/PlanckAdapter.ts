@@ -1,0 +1,355 @@
+/**
+ * The {@link PhysicsAdapter} over a planck.js `World`.
+ *
+ * Queries walk planck's broad-phase tree themselves and then test each candidate fixture's exact shape (circle,
+ * edge, chain, polygon) with the same geometry as {@link MemoryAdapter}, so a query allocates nothing: planck's
+ * own `World.rayCast` and `queryAABB` create several objects per call and per candidate. When the tree is not
+ * reachable (a planck build that renamed its internals), the adapter falls back to `world.rayCast` (clipping to
+ * the closest hit by returning its fraction) and `world.queryAABB` followed by the same exact tests.
+ */
+import type { AABBValue, Fixture, Shape, Transform, World } from 'planck';
+import type { Vec2Like } from '../math/Vec2';
+import {
+  circleVsPolygon,
+  distSqPointSegment,
+  rayResult,
+  rayVsCircle,
+  rayVsPolygon,
+  rayVsSegment,
+} from '../physics/geometry';
+import type { PhysicsAdapter, QueryFilter, RayHit } from '../physics/PhysicsAdapter';
+
+/** Options of a {@link PlanckAdapter}. */
+export interface PlanckAdapterDef {
+  /**
+   * Caller units per planck metre: with 32, callers pass and receive pixels and the adapter divides by 32
+   * before asking planck. Normals and fractions are unit-free. [default: 1]
+   */
+  pixelsPerMeter?: number;
+  /** Whether sensor fixtures take part in queries. [default: false] */
+  includeSensors?: boolean;
+  /** Use planck's public queries instead of walking the tree (tests compare both paths). @internal */
+  publicQueries?: boolean;
+}
+
+/** The part of planck's broad-phase tree the fast path reads. @internal */
+interface TreeNodeLike {
+  aabb: { lowerBound: Vec2Like; upperBound: Vec2Like };
+  child1: TreeNodeLike | null;
+  child2: TreeNodeLike | null;
+  userData: { fixture: Fixture; childIndex: number } | null;
+}
+
+/** Shape internals read by the exact tests (declared by planck as hidden members). @internal */
+interface ShapeInternals {
+  m_p: Vec2Like;
+  m_radius: number;
+  m_vertex1: Vec2Like;
+  m_vertex2: Vec2Like;
+  m_vertices: Vec2Like[];
+  m_normals: Vec2Like[];
+  m_count: number;
+}
+
+function rootOf(world: World): TreeNodeLike | null | undefined {
+  const bp = (world as unknown as { m_broadPhase?: { m_tree?: { m_root?: TreeNodeLike | null } } })
+    .m_broadPhase;
+  return bp?.m_tree ? (bp.m_tree.m_root ?? null) : undefined;
+}
+
+/**
+ * @example
+ * import { World, Box, Vec2 } from 'planck';
+ * import { PlanckAdapter } from 'procanim/planck';
+ * const world = new World({ gravity: new Vec2(0, -10) });
+ * world.createBody().createFixture(new Box(10, 0.5));
+ * const physics = new PlanckAdapter(world);
+ * const hit = createRayHit();
+ * physics.rayCast({ x: 0, y: 3 }, { x: 0, y: -3 }, hit); // hit.point ≈ (0, 0.5)
+ */
+export class PlanckAdapter implements PhysicsAdapter<Fixture> {
+  readonly world: World;
+  readonly pixelsPerMeter: number;
+  private readonly includeSensors: boolean;
+  private readonly fast: boolean;
+  /** Traversal stack, grown once and reused. @internal */
+  private readonly stack: TreeNodeLike[] = [];
+
+  // State of the fallback query callbacks, which are made once here rather than per call.
+  private qx = 0;
+  private qy = 0;
+  private qr = 0;
+  private qFilter: QueryFilter<Fixture> | undefined = undefined;
+  private qFound = false;
+  private rBest = 1;
+  private rHit = false;
+  private rnx = 0;
+  private rny = 0;
+  private readonly from = { x: 0, y: 0 };
+  private readonly to = { x: 0, y: 0 };
+  private readonly box = { lowerBound: { x: 0, y: 0 }, upperBound: { x: 0, y: 0 } } satisfies AABBValue;
+
+  constructor(world: World, def: PlanckAdapterDef = {}) {
+    const ppm = def.pixelsPerMeter ?? 1;
+    if (!(Number.isFinite(ppm) && ppm > 0))
+      throw new Error(`PlanckAdapter: 'pixelsPerMeter' must be a finite number > 0, got ${ppm}`);
+    this.world = world;
+    this.pixelsPerMeter = ppm;
+    this.includeSensors = def.includeSensors ?? false;
+    this.fast = !def.publicQueries && rootOf(world) !== undefined;
+  }
+
+  rayCast(from: Vec2Like, to: Vec2Like, out: RayHit, filter?: QueryFilter<Fixture>): boolean {
+    const k = 1 / this.pixelsPerMeter;
+    const px = from.x * k;
+    const py = from.y * k;
+    const dx = to.x * k - px;
+    const dy = to.y * k - py;
+    if (!Number.isFinite(px + py + dx + dy) || (dx === 0 && dy === 0)) return false;
+    this.qx = px;
+    this.qy = py;
+    this.rBest = 1;
+    this.rHit = false;
+    this.qFilter = filter;
+    if (this.fast) this.rayTree(px, py, dx, dy);
+    else {
+      this.from.x = px;
+      this.from.y = py;
+      this.to.x = px + dx;
+      this.to.y = py + dy;
+      this.world.rayCast(this.from, this.to, this.onRayFixture);
+    }
+    this.qFilter = undefined;
+    if (!this.rHit) return false;
+    const t = this.rBest;
+    out.fraction = t;
+    out.point.x = (px + dx * t) * this.pixelsPerMeter;
+    out.point.y = (py + dy * t) * this.pixelsPerMeter;
+    out.normal.x = this.rnx;
+    out.normal.y = this.rny;
+    return true;
+  }
+
+  overlapCircle(center: Vec2Like, radius: number, filter?: QueryFilter<Fixture>): boolean {
+    const k = 1 / this.pixelsPerMeter;
+    return this.overlapQuery(center.x * k, center.y * k, radius * k, filter);
+  }
+
+  containsPoint(point: Vec2Like, filter?: QueryFilter<Fixture>): boolean {
+    const k = 1 / this.pixelsPerMeter;
+    return this.overlapQuery(point.x * k, point.y * k, 0, filter);
+  }
+
+  private accepts(fixture: Fixture): boolean {
+    if (fixture.isSensor() && !this.includeSensors) return false;
+    return this.qFilter === undefined || this.qFilter(fixture);
+  }
+
+  private overlapQuery(x: number, y: number, r: number, filter: QueryFilter<Fixture> | undefined): boolean {
+    if (!Number.isFinite(x + y + r) || r < 0) return false;
+    this.qx = x;
+    this.qy = y;
+    this.qr = r;
+    this.qFilter = filter;
+    this.qFound = false;
+    if (this.fast) this.overlapTree(x, y, r);
+    else {
+      this.box.lowerBound.x = x - r;
+      this.box.lowerBound.y = y - r;
+      this.box.upperBound.x = x + r;
+      this.box.upperBound.y = y + r;
+      this.world.queryAABB(this.box, this.onQueryFixture);
+    }
+    this.qFilter = undefined;
+    return this.qFound;
+  }
+
+  private rayTree(px: number, py: number, dx: number, dy: number): void {
+    const root = rootOf(this.world);
+    if (!root) return;
+    const stack = this.stack;
+    // Separating axis of the segment (Gino van den Bergen, p. 80): |v·(p − c)| > |v|·h with v ⊥ d.
+    const len = Math.hypot(dx, dy);
+    const vx = -dy / len;
+    const vy = dx / len;
+    const avx = Math.abs(vx);
+    const avy = Math.abs(vy);
+    let sp = 0;
+    stack[sp++] = root;
+    while (sp > 0) {
+      const node = stack[--sp]!;
+      const lo = node.aabb.lowerBound;
+      const hi = node.aabb.upperBound;
+      const ex = px + dx * this.rBest;
+      const ey = py + dy * this.rBest;
+      if (Math.max(px, ex) < lo.x || Math.min(px, ex) > hi.x) continue;
+      if (Math.max(py, ey) < lo.y || Math.min(py, ey) > hi.y) continue;
+      const cx = (lo.x + hi.x) * 0.5;
+      const cy = (lo.y + hi.y) * 0.5;
+      if (Math.abs(vx * (px - cx) + vy * (py - cy)) - (avx * (hi.x - cx) + avy * (hi.y - cy)) > 0) continue;
+      if (node.child1 === null || node.child1 === undefined) {
+        const proxy = node.userData;
+        if (proxy && this.accepts(proxy.fixture))
+          this.rayFixture(proxy.fixture, proxy.childIndex, px, py, dx, dy);
+      } else {
+        stack[sp++] = node.child1;
+        if (node.child2) stack[sp++] = node.child2;
+      }
+    }
+  }
+
+  private overlapTree(x: number, y: number, r: number): void {
+    const root = rootOf(this.world);
+    if (!root) return;
+    const stack = this.stack;
+    let sp = 0;
+    stack[sp++] = root;
+    while (sp > 0) {
+      const node = stack[--sp]!;
+      const lo = node.aabb.lowerBound;
+      const hi = node.aabb.upperBound;
+      if (x + r < lo.x || x - r > hi.x || y + r < lo.y || y - r > hi.y) continue;
+      if (node.child1 === null || node.child1 === undefined) {
+        const proxy = node.userData;
+        if (
+          proxy &&
+          this.accepts(proxy.fixture) &&
+          overlapsFixture(proxy.fixture, proxy.childIndex, x, y, r)
+        ) {
+          this.qFound = true;
+          return;
+        }
+      } else {
+        stack[sp++] = node.child1;
+        if (node.child2) stack[sp++] = node.child2;
+      }
+    }
+  }
+
+  /** Exact ray test of one fixture child against the clipped ray; keeps the closest hit. */
+  private rayFixture(fixture: Fixture, child: number, px: number, py: number, dx: number, dy: number): void {
+    const shape = fixture.getShape() as Shape & ShapeInternals;
+    const xf = fixture.getBody().getTransform();
+    const best = this.rBest;
+    let t = -1;
+    switch (shape.getType()) {
+      case 'circle': {
+        const c = shape.m_p;
+        t = rayVsCircle(px, py, dx, dy, best, wx(xf, c), wy(xf, c), shape.m_radius);
+        break;
+      }
+      case 'polygon':
+        t = rayVsPolygon(
+          px,
+          py,
+          dx,
+          dy,
+          best,
+          shape.m_vertices,
+          shape.m_normals,
+          shape.m_count,
+          xf.p.x,
+          xf.p.y,
+          xf.q.c,
+          xf.q.s,
+        );
+        break;
+      case 'edge': {
+        const a = shape.m_vertex1;
+        const b = shape.m_vertex2;
+        t = rayVsSegment(px, py, dx, dy, best, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b));
+        break;
+      }
+      case 'chain': {
+        const a = shape.m_vertices[child]!;
+        const b = shape.m_vertices[child + 1]!;
+        t = rayVsSegment(px, py, dx, dy, best, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b));
+        break;
+      }
+    }
+    if (t >= 0 && (t < best || !this.rHit)) {
+      this.rBest = t;
+      this.rHit = true;
+      this.rnx = rayResult.nx;
+      this.rny = rayResult.ny;
+    }
+  }
+
+  /** Fallback ray callback: keep the closest accepted hit and clip the ray to it (planck's closest-hit idiom). */
+  private readonly onRayFixture = (
+    fixture: Fixture,
+    _point: Vec2Like,
+    normal: Vec2Like,
+    fraction: number,
+  ): number => {
+    if (!this.accepts(fixture)) return -1;
+    if (!this.rHit || fraction < this.rBest) {
+      this.rHit = true;
+      this.rBest = fraction;
+      this.rnx = normal.x;
+      this.rny = normal.y;
+    }
+    return fraction;
+  };
+
+  private readonly onQueryFixture = (fixture: Fixture): boolean => {
+    if (!this.accepts(fixture)) return true;
+    const count = fixture.getShape().getChildCount();
+    for (let i = 0; i < count; i++) {
+      if (overlapsFixture(fixture, i, this.qx, this.qy, this.qr)) {
+        this.qFound = true;
+        return false;
+      }
+    }
+    return true;
+  };
+}
+
+function wx(xf: Transform, v: Vec2Like): number {
+  return xf.p.x + xf.q.c * v.x - xf.q.s * v.y;
+}
+
+function wy(xf: Transform, v: Vec2Like): number {
+  return xf.p.y + xf.q.s * v.x + xf.q.c * v.y;
+}
+
+/** Exact circle (radius 0: point) test against one fixture child, in metres. Edges and chains have no inside. */
+function overlapsFixture(fixture: Fixture, child: number, x: number, y: number, r: number): boolean {
+  const shape = fixture.getShape() as Shape & ShapeInternals;
+  const xf = fixture.getBody().getTransform();
+  switch (shape.getType()) {
+    case 'circle': {
+      const c = shape.m_p;
+      const ddx = x - wx(xf, c);
+      const ddy = y - wy(xf, c);
+      const rr = shape.m_radius + r;
+      return ddx * ddx + ddy * ddy <= rr * rr;
+    }
+    case 'polygon':
+      return circleVsPolygon(
+        x,
+        y,
+        r,
+        shape.m_vertices,
+        shape.m_normals,
+        shape.m_count,
+        xf.p.x,
+        xf.p.y,
+        xf.q.c,
+        xf.q.s,
+      );
+    case 'edge': {
+      if (r <= 0) return false;
+      const a = shape.m_vertex1;
+      const b = shape.m_vertex2;
+      return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
+    }
+    case 'chain': {
+      if (r <= 0) return false;
+      const a = shape.m_vertices[child]!;
+      const b = shape.m_vertices[child + 1]!;
+      return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
+    }
+  }
+  return false;
+}
