@@ -8,6 +8,12 @@
  * @packageDocumentation
  */
 
+// ik
+export { Chain, type ChainDef, type JointLimit } from './ik/Chain';
+export type { IkOptions, IterativeIkOptions } from './ik/IkOptions';
+export { createIkResult, type IkResult } from './ik/IkResult';
+export { applyLimits } from './ik/limits';
+export { solveTwoBone, type TwoBoneOptions } from './ik/solveTwoBone';
 // math
 export { angleDelta, clamp, lerpAngle, wrapAngle } from './math/angle';
 export { mulberry32, type RandomFn, randomRange } from './math/random';
@@ -30,8 +36,6 @@ export {
   type Vec2Like,
   vec2,
 } from './math/Vec2';
-
-// ik
 
 // motion
 
