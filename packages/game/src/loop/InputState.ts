@@ -1,0 +1,37 @@
+/**
+ * One frame's input, merged from keyboard, mouse and gamepad. Plain data, written in place by
+ * {@link Input.sample}; the game and the player controller read it.
+ */
+import type { Vec2Like } from 'procanim';
+
+export interface InputState {
+  /** Horizontal move, −1 (left) … 1 (right). */
+  moveX: number;
+  /** Vertical (ladders), −1 (up) … 1 (down): y grows downward like the world. */
+  moveY: number;
+  /** Jump (Space / gamepad A) is held. */
+  jumpHeld: boolean;
+  /** Jump was pressed since the previous sample. */
+  jumpPressed: boolean;
+  /** Pause was pressed since the previous sample. */
+  pausePressed: boolean;
+  /** Whether the aim comes from the mouse pointer or the right stick (the last one used wins). */
+  aimSource: 'mouse' | 'stick';
+  /** Mouse pointer in CSS pixels relative to the canvas. */
+  pointer: Vec2Like;
+  /** Right-stick direction (unit length when `aimSource` is `stick`). */
+  stick: Vec2Like;
+}
+
+export function createInputState(): InputState {
+  return {
+    moveX: 0,
+    moveY: 0,
+    jumpHeld: false,
+    jumpPressed: false,
+    pausePressed: false,
+    aimSource: 'mouse',
+    pointer: { x: 0, y: 0 },
+    stick: { x: 1, y: 0 },
+  };
+}
