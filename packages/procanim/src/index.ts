@@ -38,6 +38,44 @@ export {
 } from './math/Vec2';
 
 // motion
+export { aimAngle, aimChain } from './motion/aim';
+export { allOf, anyOf, bodyMoved, distanceExceeds, timeSinceStep } from './motion/conditions';
+export { findSolverTargets, type LabelledNode } from './motion/findSolverTargets';
+export { type Listener, Listeners } from './motion/Listeners';
+export {
+  type FallbackEvent,
+  type LiftedEvent,
+  MotionDirector,
+  type MotionDirectorDef,
+  type PlantedEvent,
+  type StateChangedEvent,
+} from './motion/MotionDirector';
+export {
+  Rule,
+  type RuleDef,
+  type TargetSelector,
+  type Transition,
+  type UpdateCondition,
+} from './motion/Rule';
+export {
+  type GroundRayDef,
+  groundRaySelector,
+  type NearestSurfaceDef,
+  nearestSurfaceSelector,
+  type ScoredSearchDef,
+  type SelectorPhysics,
+  scoredSearchSelector,
+} from './motion/selectors';
+export { supportCount, supportFraction } from './motion/support';
+export { type ChainSolve, type MotionBody, Target, type TargetDef } from './motion/Target';
+export {
+  followPath,
+  moveToward,
+  type SpringDef,
+  type StepArcDef,
+  spring,
+  stepArc,
+} from './motion/transitions';
 
 // physics
 export { MemoryAdapter, MemoryShape, type MemoryShapeOptions } from './physics/MemoryAdapter';
