@@ -13,6 +13,8 @@ export { Chain, type ChainDef, type JointLimit } from './ik/Chain';
 export type { IkOptions, IterativeIkOptions } from './ik/IkOptions';
 export { createIkResult, type IkResult } from './ik/IkResult';
 export { applyLimits } from './ik/limits';
+export { type CcdOptions, solveCcd } from './ik/solveCcd';
+export { type FabrikOptions, solveFabrik } from './ik/solveFabrik';
 export { solveTwoBone, type TwoBoneOptions } from './ik/solveTwoBone';
 // math
 export { angleDelta, clamp, lerpAngle, wrapAngle } from './math/angle';

@@ -9,6 +9,7 @@ import type { Chain } from './Chain';
 import { type IkOptions, resolveTolerance, resolveWeight } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
 import { clampDirection, clamped } from './limits';
+import { solveFabrik } from './solveFabrik';
 
 export interface TwoBoneOptions extends IkOptions {
   /**
@@ -29,7 +30,7 @@ export interface TwoBoneOptions extends IkOptions {
  * Solves a two-bone chain toward `target` analytically. Joint limits are respected: a bend side that breaks
  * the middle joint's limit gives way to the other side, and when bone 0 must be clamped bone 1 re-aims at the
  * target. Out-of-reach targets straighten the limb toward them; a NaN or infinite target leaves the pose
- * unchanged and returns `solved: false`. Chains that do not have exactly two bones are refused the same way.
+ * unchanged and returns `solved: false`. A chain of any other bone count is solved by {@link solveFabrik}.
  *
  * @example
  * const arm = new Chain({ root: { x: 0, y: 0 }, lengths: [0.3, 0.3] });
@@ -44,7 +45,9 @@ export function solveTwoBone(
 ): IkResult {
   const tx = target.x;
   const ty = target.y;
-  if (chain.boneCount !== 2 || !Number.isFinite(tx) || !Number.isFinite(ty)) {
+  // Any other bone count has no closed form: hand it to FABRIK rather than fail.
+  if (chain.boneCount !== 2) return solveFabrik(chain, target, options, out);
+  if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
     return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
   }
   const xs = chain.xs;

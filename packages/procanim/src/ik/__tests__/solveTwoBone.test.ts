@@ -63,9 +63,11 @@ describe('solveTwoBone', () => {
     }
   });
 
-  it('refuses chains that do not have two bones', () => {
+  it('hands chains of another bone count to FABRIK', () => {
     const c = new Chain({ root, lengths: [1, 1, 1] });
-    expect(solveTwoBone(c, { x: 1, y: 1 }).solved).toBe(false);
+    const r = solveTwoBone(c, { x: 1, y: 1.5 });
+    expect(r.solved).toBe(true);
+    expect(r.reached).toBe(true);
   });
 
   it('writes into a caller-owned result', () => {

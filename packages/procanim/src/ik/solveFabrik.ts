@@ -1,0 +1,169 @@
+/**
+ * FABRIK (Aristidou & Lasenby, 2011): Forward And Backward Reaching IK. Each iteration drags the chain from
+ * the effector to the target (forward pass), then back from the root to where the root belongs (backward
+ * pass), re-placing each joint on the line to its neighbour at the bone's length, and finally swings the
+ * chain about the root toward the target. Only square roots: no angles, no trigonometry.
+ *
+ * Limits are enforced inside both passes, which is what most FABRIK implementations get wrong: the forward
+ * pass keeps each bone inside the cone its child's limit allows (read backwards, from the child), the
+ * backward pass keeps each bone inside its own limit relative to the parent just placed. The backward pass
+ * runs last and places every joint from the root outward, so the pose a solve returns never breaks a limit.
+ */
+import type { Vec2Like } from '../math/Vec2';
+import { savePose } from './blend';
+import type { Chain } from './Chain';
+import { type IterativeIkOptions, resolveIterations, resolveTolerance, resolveWeight } from './IkOptions';
+import { type IkResult, writeResult } from './IkResult';
+import { applyLimits, clampDirection, clamped } from './limits';
+import { errorSq, finishSolve, pointAt, turnToward } from './solveSteps';
+
+/** Options of {@link solveFabrik}. */
+export interface FabrikOptions extends IterativeIkOptions {}
+
+/**
+ * Solves any chain toward `target` with FABRIK. Starts from the current pose (a warm start from the last
+ * frame converges in one to three iterations), stops early within `tolerance`, and points the chain straight
+ * at targets beyond its reach. A NaN or infinite target leaves the pose unchanged and returns
+ * `solved: false`. Allocates nothing.
+ *
+ * @example
+ * const tail = new Chain({ root: { x: 0, y: 0 }, lengths: [1, 1, 1, 1], limits: [null, ...Array(3).fill({ min: -0.8, max: 0.8 })] });
+ * const options = { iterations: 10, tolerance: 0.01 }; // made once, reused every frame
+ * const r = solveFabrik(tail, { x: 2, y: 2 }, options);
+ * r.reached; // true; tail.withinLimits() is true as well
+ */
+export function solveFabrik(
+  chain: Chain,
+  target: Vec2Like,
+  options?: FabrikOptions,
+  out: IkResult = chain.result,
+): IkResult {
+  const tx = target.x;
+  const ty = target.y;
+  if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
+    return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
+  }
+  const weight = resolveWeight(options?.weight);
+  const tolerance = resolveTolerance(chain, options?.tolerance);
+  const maxIterations = resolveIterations(options?.iterations, 10);
+  if (weight === 0) return finishSolve(chain, tx, ty, 1, tolerance, 0, out);
+  // A pose set by hand may break the limits; every pass below assumes the start respects them.
+  applyLimits(chain);
+  if (weight < 1) savePose(chain);
+  const tolSq = tolerance * tolerance;
+  let iterations = 0;
+  if (errorSq(chain, tx, ty) > tolSq) {
+    // The forward pass moves joint 0, and the root must come back to exactly where it was.
+    const rootX = chain.xs[0]!;
+    const rootY = chain.ys[0]!;
+    const rx = tx - rootX;
+    const ry = ty - rootY;
+    // Within tolerance of full reach the straight chain is already an answer (and FABRIK's slowest case).
+    const straight = chain.reach - tolerance;
+    if (rx * rx + ry * ry >= straight * straight) {
+      pointAt(chain, tx, ty);
+      iterations = 1;
+    } else {
+      while (iterations < maxIterations) {
+        iterations++;
+        forwardPass(chain, tx, ty);
+        backwardPass(chain, rootX, rootY);
+        if (errorSq(chain, tx, ty) <= tolSq) break;
+        // Swing the whole chain about the root onto the root→target line (a CCD step at joint 0, clamped to
+        // bone 0's limit). What is left is a distance error, which the passes remove far faster than a
+        // sideways one: on 10-bone chains from a straight pose this halves the mean iteration count.
+        turnToward(chain, 0, tx, ty, 1);
+        if (errorSq(chain, tx, ty) <= tolSq) break;
+      }
+    }
+  }
+  return finishSolve(chain, tx, ty, weight, tolerance, iterations, out);
+}
+
+/**
+ * Effector to root: put the effector on the target, then each joint on the line toward its old position at
+ * its bone's length. With limits, bone i is held in the cone that bone i + 1's limit allows relative to it.
+ */
+function forwardPass(chain: Chain, tx: number, ty: number): void {
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const n = chain.boneCount;
+  // The reference for a clamp is the child bone just placed, read from the child: −side flips the sense.
+  const sign = -chain.side;
+  // Unit direction of bone i + 1 (joint i + 1 → i + 2); starts as the last bone's current direction.
+  let cx = xs[n]! - xs[n - 1]!;
+  let cy = ys[n]! - ys[n - 1]!;
+  let inv = 1 / Math.sqrt(cx * cx + cy * cy);
+  cx *= inv;
+  cy *= inv;
+  let px = tx;
+  let py = ty;
+  xs[n] = tx;
+  ys[n] = ty;
+  for (let i = n - 1; i >= 0; i--) {
+    // f: bone i's new direction (joint i → joint i + 1), from the old joint i to the placed joint i + 1.
+    let fx = px - xs[i]!;
+    let fy = py - ys[i]!;
+    const d2 = fx * fx + fy * fy;
+    if (d2 > 0) {
+      inv = 1 / Math.sqrt(d2);
+      fx *= inv;
+      fy *= inv;
+    } else {
+      fx = cx;
+      fy = cy;
+    }
+    if (i + 1 < n && chain.limited[i + 1] === 1 && clampDirection(chain, i + 1, cx, cy, fx, fy, sign)) {
+      fx = clamped.x;
+      fy = clamped.y;
+    }
+    const l = chain.lengths[i]!;
+    px -= fx * l;
+    py -= fy * l;
+    xs[i] = px;
+    ys[i] = py;
+    cx = fx;
+    cy = fy;
+  }
+}
+
+/**
+ * Root to effector: put the root back, then each joint on the line toward its forward-pass position, bone i
+ * held inside its own limit relative to the bone before it (or to the base angle).
+ */
+function backwardPass(chain: Chain, rootX: number, rootY: number): void {
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const n = chain.boneCount;
+  const side = chain.side;
+  let px = rootX;
+  let py = rootY;
+  xs[0] = px;
+  ys[0] = py;
+  let ux = chain.baseCos;
+  let uy = chain.baseSin;
+  for (let i = 0; i < n; i++) {
+    let dx = xs[i + 1]! - px;
+    let dy = ys[i + 1]! - py;
+    const d2 = dx * dx + dy * dy;
+    if (d2 > 0) {
+      const inv = 1 / Math.sqrt(d2);
+      dx *= inv;
+      dy *= inv;
+    } else {
+      dx = ux;
+      dy = uy;
+    }
+    if (chain.limited[i] === 1 && clampDirection(chain, i, ux, uy, dx, dy, side)) {
+      dx = clamped.x;
+      dy = clamped.y;
+    }
+    const l = chain.lengths[i]!;
+    px += dx * l;
+    py += dy * l;
+    xs[i + 1] = px;
+    ys[i + 1] = py;
+    ux = dx;
+    uy = dy;
+  }
+}
