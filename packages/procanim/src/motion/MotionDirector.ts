@@ -205,18 +205,15 @@ export class MotionDirector {
   private animateTarget(t: Target, dt: number, bodyOk: boolean): void {
     t.timeSinceStep += dt;
     t.selectTimer -= dt;
-    if (t.selectTimer <= 0 && bodyOk) {
+    // The timer restarts at each selection (no carry), so selections are always ≥ rate apart; the 1e-9 s slack
+    // keeps rate 0.1 at dt 1/60 on every sixth frame despite rounding.
+    if (t.selectTimer <= 1e-9 && bodyOk) {
       this.select(t);
       const rule = this.rules[t.ruleIndex];
       const rate = rule ? rule.rate : 0;
-      if (!t.primed) {
-        // First selection in this state: spread the limbs' next ones over (rate, 2·rate].
-        t.primed = true;
-        t.selectTimer = rate * (1 + ((t.index * PHI) % 1));
-      } else {
-        t.selectTimer += rate;
-        if (t.selectTimer < 0) t.selectTimer = 0;
-      }
+      // After the first selection in a state, spread the limbs' next ones over [rate, 2·rate).
+      t.selectTimer = t.primed ? rate : rate * (1 + ((t.index * PHI) % 1));
+      t.primed = true;
     }
     const rule = this.rules[t.ruleIndex];
     copy(t.lastGoal, t.goal);

@@ -32,8 +32,11 @@ export interface TargetDef<O = unknown> {
   anchor?: Vec2Like;
   /** The joint chain solved toward the goal after each frame's transition. */
   chain?: Chain;
-  /** The solver for `chain` (`solveTwoBone`, `solveFabrik`, `solveCcd`, or your own). Required with `chain`. */
-  solve?: ChainSolve<O>;
+  /**
+   * The solver for `chain` (`solveTwoBone`, `solveFabrik`, `solveCcd`, or your own {@link ChainSolve}).
+   * Required with `chain`. (Declared as a method so that limbs with different solvers share one array.)
+   */
+  solve?(chain: Chain, target: Vec2Like, options?: O, out?: IkResult): IkResult;
   /** Options passed to `solve` every frame; make the object once. */
   solveOptions?: O;
   /** Where the limb starts (all targets and the goal). [default: the chain's effector, else the anchor] */
