@@ -111,6 +111,11 @@ export class MotionDirector {
     return this.states[this.current]!;
   }
 
+  /** The state whose rule drives `target` now: the current state, or the fallback it fell to. */
+  activeState(target: Target): string {
+    return this.states[target.ruleIndex]!;
+  }
+
   /** The limb with this name. @throws when there is none. */
   target(name: string): Target {
     const t = this.targets.find((x) => x.name === name);
