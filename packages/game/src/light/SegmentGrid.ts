@@ -11,7 +11,7 @@ import type { Segment } from '../level/tileEdges';
  * @example
  * const grid = new SegmentGrid(mergeTileEdges(solid, width, height));
  * const found = new Int32Array(grid.count);
- * const n = grid.query(found, x - 12, y - 12, x + 12, y + 12); // found[0..n) are segment indices
+ * const n = grid.query(found, Float64Array.of(x - 12, y - 12, x + 12, y + 12)); // found[0..n): segment indices
  */
 export class SegmentGrid {
   /** Number of segments. */
@@ -104,8 +104,14 @@ export class SegmentGrid {
    * and returns how many. A superset: callers test the segments exactly. Allocates nothing.
    *
    * @param out at least `count` long, or the answer is cut short at `out.length`.
+   * @param box `[x0, y0, x1, y1]`, metres: a typed array the caller reuses, since V8 boxes doubles passed as
+   *   arguments to a call it does not inline.
    */
-  query(out: Int32Array, x0: number, y0: number, x1: number, y1: number): number {
+  query(out: Int32Array, box: Float64Array): number {
+    const x0 = box[0]!;
+    const y0 = box[1]!;
+    const x1 = box[2]!;
+    const y1 = box[3]!;
     if (this.count === 0 || !(x0 <= x1) || !(y0 <= y1)) return 0;
     // Boxes wholly outside the grid see nothing; clamping alone would report the border cells.
     const maxX = this.minX + this.cols * this.cellSize;

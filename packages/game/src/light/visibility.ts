@@ -6,6 +6,22 @@ import type { Segment } from '../level/tileEdges';
 import { SegmentGrid } from './SegmentGrid';
 import { sortFloat64 } from './sortFloat64';
 
+/**
+ * The light whose polygon {@link VisibilityPolygon.compute} finds: metres and radians, y down. A plain object
+ * the caller keeps and updates each frame.
+ */
+export interface VisibilityCone {
+  /** Origin, metres. */
+  x: number;
+  y: number;
+  /** Direction of the cone's axis, radians, y down (0 = +x, π/2 = +y, as `Math.atan2(dy, dx)`). */
+  angle: number;
+  /** Half the cone's opening, radians, clamped to [0, π]; π gives the full circle. */
+  halfWidth: number;
+  /** Reach, metres. */
+  range: number;
+}
+
 /** Creation options of a {@link VisibilityPolygon}. */
 export interface VisibilityOptions {
   /** Side of a broad-phase grid cell, metres. [default: 4] */
@@ -15,6 +31,17 @@ export interface VisibilityOptions {
 }
 
 const TWO_PI = Math.PI * 2;
+// Slots of VisibilityPolygon.p: origin, cone start and span, range, the current ray and its reach.
+const OX = 0;
+const OY = 1;
+const START = 2;
+const SPAN = 3;
+const RANGE = 4;
+const DX = 5;
+const DY = 6;
+const REACH = 7;
+const VX = 8;
+const VY = 9;
 /** Distances (metres) below which the origin counts as lying on a segment's line. */
 const EPS = 1e-7;
 /** Tolerance on the segment parameter u, so a ray through a shared corner hits one of the two segments. */
@@ -40,7 +67,11 @@ const U_EPS = 1e-9;
  * @example
  * const vis = new VisibilityPolygon(mergeTileEdges(solid, width, height));
  * const out = new Float32Array(vis.maxVertices(Math.PI / 4) * 2);
- * const n = vis.compute(out, hand.x, hand.y, aim, Math.PI / 4, 12);
+ * const cone = { x: 0, y: 0, angle: 0, halfWidth: Math.PI / 4, range: 12 }; // kept, updated each frame
+ * cone.x = hand.x;
+ * cone.y = hand.y;
+ * cone.angle = aim;
+ * const n = vis.compute(out, cone);
  * // out[0..1] is the origin; out[2..2n) the boundary, from angle - halfWidth to angle + halfWidth (clockwise on
  * // screen, y down): draw as a triangle fan around vertex 0.
  */
@@ -57,8 +88,13 @@ export class VisibilityPolygon {
   private out: Float32Array | Float64Array = new Float64Array(0);
   private count = 0;
   private capacity = 0;
-  /** Number of critical angles recorded so far. */
-  private k = 0;
+  /**
+   * Per-call doubles shared by the private steps (indices OX…REACH). Passed through a typed array rather than as
+   * arguments because V8 boxes a double argument of a call it does not inline: 16 bytes of garbage each.
+   */
+  private readonly p = new Float64Array(10);
+  /** Broad-phase query box. */
+  private readonly box = new Float64Array(4);
 
   /**
    * @param segments the occluders, e.g. from `mergeTileEdges`; copied.
@@ -90,25 +126,24 @@ export class VisibilityPolygon {
   }
 
   /**
-   * Writes the polygon lit from `(ox, oy)` into `out` as `x, y` pairs and returns its vertex count. Vertex 0 is
+   * Writes the polygon lit from `(cone.x, cone.y)` into `out` as `x, y` pairs and returns its vertex count. Vertex 0 is
    * the origin; the rest run along the boundary from angle `angle − halfWidth` to `angle + halfWidth`, at most
    * `range` from the origin. With `halfWidth ≥ π` the boundary closes on itself.
    *
    * Never throws: non-finite input, `range ≤ 0` or `halfWidth ≤ 0` give 0 vertices; a too-short `out` cuts the
    * boundary short at `out.length / 2` vertices. Allocates nothing.
    *
-   * @param angle direction of the cone's axis, radians, y down (0 = +x, π/2 = +y, as `Math.atan2(dy, dx)`).
-   * @param halfWidth half the cone's opening, radians, clamped to [0, π].
-   * @param range reach in metres.
+   * @param out receives `x, y` pairs (metres).
+   * @param cone the light: origin, axis, half-width, range.
    */
-  compute(
-    out: Float32Array | Float64Array,
-    ox: number,
-    oy: number,
-    angle: number,
-    halfWidth: number,
-    range: number,
-  ): number {
+  compute(out: Float32Array | Float64Array, cone: Readonly<VisibilityCone>): number {
+    // Read from a plain object, not taken as arguments: a caller passing fresh doubles to a call V8 does not
+    // inline boxes each one (16 bytes); fields of an object it reuses are not boxed.
+    const ox = cone.x;
+    const oy = cone.y;
+    const angle = cone.angle;
+    const halfWidth = cone.halfWidth;
+    const range = cone.range;
     if (
       !Number.isFinite(ox) ||
       !Number.isFinite(oy) ||
@@ -121,55 +156,89 @@ export class VisibilityPolygon {
       return 0;
     }
     const span = 2 * Math.min(Math.PI, halfWidth);
-    const start = angle - span / 2;
+    // The cone's start, wrapped into [0, 2π) once so that an atan2 angle minus it needs at most two turns added.
+    let start = (angle - span / 2) % TWO_PI;
+    if (start < 0) start += TWO_PI;
+    const p = this.p;
+    p[OX] = ox;
+    p[OY] = oy;
+    p[START] = start;
+    p[SPAN] = span;
+    p[RANGE] = range;
     this.out = out;
     this.capacity = out.length >> 1;
     this.count = 0;
-    this.emit(ox, oy);
+    p[VX] = ox;
+    p[VY] = oy;
+    this.emit();
 
-    const m = this.gather(ox, oy, start, span, range);
-    const k = this.criticalAngles(m, start, span, range);
+    const m = this.gather();
+    const k = this.criticalAngles(m);
     sortFloat64(this.angles, k);
 
-    const cand = this.cand;
     const angles = this.angles;
     let lastSeg = -1;
     for (let i = 0; i + 1 < k; i++) {
       const t0 = angles[i]!;
       const t1 = angles[i + 1]!;
       if (t1 - t0 < 1e-12) continue;
-      const s = this.nearest(m, start + (t0 + t1) / 2, range);
+      const mid = start + (t0 + t1) / 2;
+      p[DX] = Math.cos(mid);
+      p[DY] = Math.sin(mid);
+      p[REACH] = range;
+      const s = this.nearest(m, 0);
       if (s < 0) {
         const steps = Math.ceil((t1 - t0) / this.arcStep);
         for (let j = 0; j <= steps; j++) {
           const a = start + t0 + ((t1 - t0) * j) / steps;
-          this.emit(ox + range * Math.cos(a), oy + range * Math.sin(a));
+          p[VX] = ox + range * Math.cos(a);
+          p[VY] = oy + range * Math.sin(a);
+          this.emit();
         }
         lastSeg = -1;
         continue;
       }
-      const ax = cand[s * 4]!;
-      const ay = cand[s * 4 + 1]!;
-      const ex = cand[s * 4 + 2]!;
-      const ey = cand[s * 4 + 3]!;
-      const tEnd = lineDistance(start + t1, ax, ay, ex, ey, range);
-      const x1 = ox + tEnd * Math.cos(start + t1);
-      const y1 = oy + tEnd * Math.sin(start + t1);
       if (s === lastSeg && this.count > 1) {
         // Same segment as the previous interval: the shared vertex is collinear; move the edge's end instead.
         this.count--;
       } else {
-        const tStart = lineDistance(start + t0, ax, ay, ex, ey, range);
-        this.emit(ox + tStart * Math.cos(start + t0), oy + tStart * Math.sin(start + t0));
+        p[DX] = Math.cos(start + t0);
+        p[DY] = Math.sin(start + t0);
+        this.emitOnLine(s);
       }
-      this.emit(x1, y1);
+      p[DX] = Math.cos(start + t1);
+      p[DY] = Math.sin(start + t1);
+      this.emitOnLine(s);
       lastSeg = s;
     }
     return this.count;
   }
 
-  /** Appends a vertex unless it repeats the previous one or `out` is full. */
-  private emit(x: number, y: number): void {
+  /**
+   * Appends the vertex where the ray `p[DX], p[DY]` meets the line of candidate `s`, at most the range away.
+   * Parallel only when the origin lies on the line (the blocked half-plane's edge): the hit is then the origin.
+   */
+  private emitOnLine(s: number): void {
+    const p = this.p;
+    const cand = this.cand;
+    const ax = cand[s * 4]!;
+    const ay = cand[s * 4 + 1]!;
+    const ex = cand[s * 4 + 2]!;
+    const ey = cand[s * 4 + 3]!;
+    const dx = p[DX]!;
+    const dy = p[DY]!;
+    const denom = dx * ey - dy * ex;
+    let t = Math.abs(denom) < 1e-12 ? 0 : (ax * ey - ay * ex) / denom;
+    t = t < 0 ? 0 : Math.min(t, p[RANGE]!);
+    p[VX] = p[OX]! + t * dx;
+    p[VY] = p[OY]! + t * dy;
+    this.emit();
+  }
+
+  /** Appends the vertex `p[VX], p[VY]` unless it repeats the previous one or `out` is full. */
+  private emit(): void {
+    const x = this.p[VX]!;
+    const y = this.p[VY]!;
     const n = this.count;
     if (n >= this.capacity) return;
     const out = this.out;
@@ -183,10 +252,21 @@ export class VisibilityPolygon {
    * Broad phase, range and cone tests: fills `cand` with the segments that may be seen, relative to the origin,
    * culls back faces when the origin is in the open, and returns how many.
    */
-  private gather(ox: number, oy: number, start: number, span: number, range: number): number {
+  private gather(): number {
+    const p = this.p;
+    const ox = p[OX]!;
+    const oy = p[OY]!;
+    const start = p[START]!;
+    const span = p[SPAN]!;
+    const range = p[RANGE]!;
     const coords = this.grid.coords;
     const found = this.found;
-    const nFound = this.grid.query(found, ox - range, oy - range, ox + range, oy + range);
+    const box = this.box;
+    box[0] = ox - range;
+    box[1] = oy - range;
+    box[2] = ox + range;
+    box[3] = oy + range;
+    const nFound = this.grid.query(found, box);
     const cand = this.cand;
     const front = this.front;
     const r2 = range * range;
@@ -208,11 +288,11 @@ export class VisibilityPolygon {
       // Signed distance of the origin from the line, positive on the solid (right-on-screen) side.
       const side = (ax * ey - ay * ex) / Math.sqrt(ee);
       const onLine = Math.abs(side) <= EPS;
-      if (!onLine && !inCone(ax, ay, ax + ex, ay + ey, start, span)) continue;
       cand[m * 4] = ax;
       cand[m * 4 + 1] = ay;
       cand[m * 4 + 2] = ex;
       cand[m * 4 + 3] = ey;
+      if (!onLine && !this.inCone(m)) continue;
       front[m] = side <= EPS ? 1 : 0;
       if (front[m] === 0) backs++;
       m++;
@@ -220,7 +300,10 @@ export class VisibilityPolygon {
     if (backs === 0 || m === 0) return m;
     // Probe along the axis: if the first face crossed is a back face, the origin is inside solid and back faces
     // stay; otherwise they can never be nearest and go, halving the narrow phase.
-    const first = this.nearest(m, start + span / 2, Number.POSITIVE_INFINITY, true);
+    p[DX] = Math.cos(start + span / 2);
+    p[DY] = Math.sin(start + span / 2);
+    p[REACH] = Number.POSITIVE_INFINITY;
+    const first = this.nearest(m, 1);
     if (first >= 0 && front[first] === 0) return m;
     let w = 0;
     for (let c = 0; c < m; c++) {
@@ -238,13 +321,17 @@ export class VisibilityPolygon {
   }
 
   /** Fills `angles` with the critical angles, relative to `start`, in [0, span]; returns how many. */
-  private criticalAngles(m: number, start: number, span: number, range: number): number {
+  private criticalAngles(m: number): number {
+    const p = this.p;
+    const start = p[START]!;
+    const span = p[SPAN]!;
+    const range = p[RANGE]!;
     const cand = this.cand;
     const angles = this.angles;
     const r2 = range * range;
     angles[0] = 0;
     angles[1] = span;
-    this.k = 2;
+    let k = 2;
     for (let c = 0; c < m; c++) {
       const ax = cand[c * 4]!;
       const ay = cand[c * 4 + 1]!;
@@ -254,11 +341,11 @@ export class VisibilityPolygon {
       if (Math.abs(ax * ey - ay * ex) / Math.sqrt(ee) <= EPS) {
         // The origin is on the line: the segment blocks a half-plane bounded by the line's two directions.
         const dir = Math.atan2(ey, ex);
-        this.push(dir, start, span);
-        this.push(dir + Math.PI, start, span);
+        angles[k++] = dir;
+        angles[k++] = dir + Math.PI;
       } else {
-        this.push(Math.atan2(ay, ax), start, span);
-        this.push(Math.atan2(ay + ey, ax + ex), start, span);
+        angles[k++] = Math.atan2(ay, ax);
+        angles[k++] = Math.atan2(ay + ey, ax + ex);
       }
       // Crossings of the range circle: |a + u·e|² = r², roots u in (0, 1).
       const b = ax * ex + ay * ey;
@@ -268,28 +355,53 @@ export class VisibilityPolygon {
       const sq = Math.sqrt(disc);
       const u1 = (-b - sq) / ee;
       const u2 = (-b + sq) / ee;
-      if (u1 > 0 && u1 < 1) this.push(Math.atan2(ay + u1 * ey, ax + u1 * ex), start, span);
-      if (u2 > 0 && u2 < 1) this.push(Math.atan2(ay + u2 * ey, ax + u2 * ex), start, span);
+      if (u1 > 0 && u1 < 1) angles[k++] = Math.atan2(ay + u1 * ey, ax + u1 * ex);
+      if (u2 > 0 && u2 < 1) angles[k++] = Math.atan2(ay + u2 * ey, ax + u2 * ex);
     }
-    return this.k;
+    // Absolute angles to angles from the cone's start in [0, 2π); keep those strictly inside the cone.
+    let w = 2;
+    for (let j = 2; j < k; j++) {
+      // atan2 (or a line direction + π) lies in [−π, 2π], start in [0, 2π): rel starts in [−3π, 2π].
+      let rel = angles[j]! - start;
+      while (rel < 0) rel += TWO_PI;
+      while (rel >= TWO_PI) rel -= TWO_PI;
+      if (rel > 0 && rel < span) angles[w++] = rel;
+    }
+    return w;
   }
 
-  /** Records the absolute angle `a` as a critical angle if it falls strictly inside the cone. */
-  private push(a: number, start: number, span: number): void {
-    const rel = wrapPositive(a - start);
-    if (rel > 0 && rel < span) this.angles[this.k++] = rel;
+  /** Whether candidate `c` (off the origin's line) overlaps the cone [start, start + span] in angle. */
+  private inCone(c: number): boolean {
+    const span = this.p[SPAN]!;
+    if (span >= TWO_PI) return true;
+    const cand = this.cand;
+    const ax = cand[c * 4]!;
+    const ay = cand[c * 4 + 1]!;
+    const aa = Math.atan2(ay, ax);
+    let ra = aa - this.p[START]!;
+    while (ra < 0) ra += TWO_PI;
+    let d = Math.atan2(ay + cand[c * 4 + 3]!, ax + cand[c * 4 + 2]!) - aa;
+    // The segment subtends less than π from a point off its line: take the short way round.
+    d = d > Math.PI ? d - TWO_PI : d < -Math.PI ? d + TWO_PI : d;
+    const lo = ra + Math.min(0, d);
+    const hi = ra + Math.max(0, d);
+    return (
+      (lo <= span && hi >= 0) ||
+      (lo + TWO_PI <= span && hi + TWO_PI >= 0) ||
+      (lo - TWO_PI <= span && hi - TWO_PI >= 0)
+    );
   }
 
   /**
-   * Index of the candidate nearest along the ray at angle `a` that blocks it, or −1 if none does within `range`.
-   * With `anySide`, the nearest crossing of either face (the inside-solid probe).
+   * Index of the candidate nearest along the ray `p[DX], p[DY]` that blocks it, or −1 if none does within
+   * `p[REACH]`. With `anySide`, the nearest crossing of either face (the inside-solid probe).
    */
-  private nearest(m: number, a: number, range: number, anySide = false): number {
+  private nearest(m: number, anySide: 0 | 1): number {
     const cand = this.cand;
-    const dx = Math.cos(a);
-    const dy = Math.sin(a);
+    const dx = this.p[DX]!;
+    const dy = this.p[DY]!;
     let best = -1;
-    let bestT = range;
+    let bestT = this.p[REACH]!;
     for (let c = 0; c < m; c++) {
       const ax = cand[c * 4]!;
       const ay = cand[c * 4 + 1]!;
@@ -304,42 +416,10 @@ export class VisibilityPolygon {
       if (u < -U_EPS || u > 1 + U_EPS) continue;
       // d × e < 0: the ray enters solid (crosses the front face), blocked from t = 0 on; else it leaves solid,
       // blocked only past EPS so a light resting on a wall still shines away from it.
-      if (anySide ? t <= EPS : denom < 0 ? t < -EPS : t <= EPS) continue;
+      if (anySide === 1 ? t <= EPS : denom < 0 ? t < -EPS : t <= EPS) continue;
       best = c;
       bestT = t;
     }
     return best;
   }
-}
-
-/** Distance along the ray at angle `a` from the origin to the line through `a + u·e`, clamped to [0, range]. */
-function lineDistance(a: number, ax: number, ay: number, ex: number, ey: number, range: number): number {
-  const dx = Math.cos(a);
-  const dy = Math.sin(a);
-  const denom = dx * ey - dy * ex;
-  // Parallel only when the origin lies on the line (the blocked half-plane's edge): the hit is the origin.
-  const t = Math.abs(denom) < 1e-12 ? 0 : (ax * ey - ay * ex) / denom;
-  return t < 0 ? 0 : Math.min(t, range);
-}
-
-/** Angle wrapped into [0, 2π). */
-function wrapPositive(a: number): number {
-  const w = a % TWO_PI;
-  return w < 0 ? w + TWO_PI : w;
-}
-
-/** Whether the segment a→b (relative to the origin, not through it) overlaps the cone [start, start + span]. */
-function inCone(ax: number, ay: number, bx: number, by: number, start: number, span: number): boolean {
-  if (span >= TWO_PI) return true;
-  const ra = wrapPositive(Math.atan2(ay, ax) - start);
-  let d = Math.atan2(by, bx) - Math.atan2(ay, ax);
-  // The segment subtends less than π from a point off its line: take the short way round.
-  d = d > Math.PI ? d - TWO_PI : d < -Math.PI ? d + TWO_PI : d;
-  const lo = ra + Math.min(0, d);
-  const hi = ra + Math.max(0, d);
-  return (
-    (lo <= span && hi >= 0) ||
-    (lo + TWO_PI <= span && hi + TWO_PI >= 0) ||
-    (lo - TWO_PI <= span && hi - TWO_PI >= 0)
-  );
 }

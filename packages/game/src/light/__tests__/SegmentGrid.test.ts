@@ -17,7 +17,7 @@ describe('SegmentGrid', () => {
         (segments, cellSize, x, y, r) => {
           const grid = new SegmentGrid(segments, cellSize);
           const out = new Int32Array(segments.length);
-          const n = grid.query(out, x - r, y - r, x + r, y + r);
+          const n = grid.query(out, Float64Array.of(x - r, y - r, x + r, y + r));
           const got = Array.from(out.subarray(0, n));
           expect(new Set(got).size).toBe(n);
           segments.forEach((s, i) => {
@@ -29,7 +29,7 @@ describe('SegmentGrid', () => {
             if (meets) expect(got).toContain(i);
           });
           // A second identical query gives the same answer (the per-segment stamps reset correctly).
-          expect(grid.query(out, x - r, y - r, x + r, y + r)).toBe(n);
+          expect(grid.query(out, Float64Array.of(x - r, y - r, x + r, y + r))).toBe(n);
         },
       ),
     );
@@ -38,9 +38,9 @@ describe('SegmentGrid', () => {
   it('sees nothing from a box wholly outside the segments and rejects a bad cell size', () => {
     const grid = new SegmentGrid([{ ax: 0, ay: 0, bx: 4, by: 0 }], 2);
     const out = new Int32Array(1);
-    expect(grid.query(out, 100, 100, 110, 110)).toBe(0);
-    expect(grid.query(out, Number.NaN, 0, 1, 1)).toBe(0);
-    expect(grid.query(out, -1, -1, 1, 1)).toBe(1);
+    expect(grid.query(out, Float64Array.of(100, 100, 110, 110))).toBe(0);
+    expect(grid.query(out, Float64Array.of(Number.NaN, 0, 1, 1))).toBe(0);
+    expect(grid.query(out, Float64Array.of(-1, -1, 1, 1))).toBe(1);
     expect(() => new SegmentGrid([], 0)).toThrow(/cellSize.*got 0/);
   });
 });

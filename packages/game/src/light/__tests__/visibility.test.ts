@@ -3,6 +3,14 @@ import { describe, expect, it } from 'vitest';
 import { mergeTileEdges } from '../../level/tileEdges';
 import { VisibilityPolygon } from '../visibility';
 
+const cone = (x: number, y: number, angle: number, halfWidth: number, range: number) => ({
+  x,
+  y,
+  angle,
+  halfWidth,
+  range,
+});
+
 interface TileMap {
   solid: Uint8Array;
   width: number;
@@ -115,7 +123,7 @@ describe('VisibilityPolygon', () => {
   it('gives the full cone sector in open space, from angle − halfWidth to angle + halfWidth at the range', () => {
     const vis = new VisibilityPolygon([], { arcStep: Math.PI / 32 });
     const out = new Float64Array(vis.maxVertices() * 2);
-    const n = vis.compute(out, 5, 5, 0, Math.PI / 4, 10);
+    const n = vis.compute(out, cone(5, 5, 0, Math.PI / 4, 10));
     // Origin + a quarter circle cut every π/32: 16 steps, 17 arc vertices.
     expect(n).toBe(18);
     expect([out[0], out[1]]).toEqual([5, 5]);
@@ -131,7 +139,7 @@ describe('VisibilityPolygon', () => {
     const vis = build(m);
     const out = new Float64Array(vis.maxVertices() * 2);
     // From (2.5, 2.5) looking east: the pillar at x ∈ [5, 6], y ∈ [2, 4] shadows (7, 3).
-    const n = vis.compute(out, 2.5, 2.5, 0, Math.PI / 4, 12);
+    const n = vis.compute(out, cone(2.5, 2.5, 0, Math.PI / 4, 12));
     expect(polygonRadius(out, n, 0)).toBeCloseTo(2.5, 9); // hits the pillar's face at x = 5
     expect(polygonRadius(out, n, Math.atan2(0.5, 4.5))).toBeCloseTo(Math.hypot(2.5, 2.5 * (0.5 / 4.5)), 9);
     // (7, 3) is 4.53 m away, behind the pillar; (4, 1.5) is in front of it, in the cone.
@@ -150,7 +158,7 @@ describe('VisibilityPolygon', () => {
         (s, dirs) => {
           const vis = build(s.map);
           const out = new Float64Array(vis.maxVertices(s.halfWidth) * 2);
-          const n = vis.compute(out, s.ox, s.oy, s.angle, s.halfWidth, s.range);
+          const n = vis.compute(out, cone(s.ox, s.oy, s.angle, s.halfWidth, s.range));
           expect(n).toBeGreaterThanOrEqual(3);
           for (let i = 0; i < n * 2; i++) expect(Number.isFinite(out[i]!)).toBe(true);
           for (let i = 1; i < n; i++) {
@@ -188,15 +196,15 @@ describe('VisibilityPolygon', () => {
     const vis = build(m);
     const out = new Float64Array(vis.maxVertices() * 2);
     // On the left wall's face (x = 1), aimed into the room: a proper cone, every vertex in the open.
-    let n = vis.compute(out, 1, 2, 0, Math.PI / 3, 10);
+    let n = vis.compute(out, cone(1, 2, 0, Math.PI / 3, 10));
     expect(n).toBeGreaterThan(3);
     expect(polygonRadius(out, n, 0)).toBeCloseTo(5, 9);
     for (let i = 1; i < n; i++) expect(out[i * 2]!).toBeGreaterThanOrEqual(1 - 1e-9);
     // Aimed into the wall: nothing is lit (every vertex at the origin).
-    n = vis.compute(out, 1, 2, Math.PI, Math.PI / 3, 10);
+    n = vis.compute(out, cone(1, 2, Math.PI, Math.PI / 3, 10));
     for (let i = 0; i < n; i++) expect(Math.hypot(out[i * 2]! - 1, out[i * 2 + 1]! - 2)).toBeLessThan(1e-9);
     // At the floor's inner corner (1, 3), aimed along the floor: light stays above the floor and right of the wall.
-    n = vis.compute(out, 1, 3, -Math.PI / 4, Math.PI / 2, 10);
+    n = vis.compute(out, cone(1, 3, -Math.PI / 4, Math.PI / 2, 10));
     expect(polygonRadius(out, n, -Math.PI / 4)).toBeCloseTo(2 * Math.SQRT2, 9);
     for (let i = 1; i < n; i++) {
       expect(out[i * 2]!).toBeGreaterThanOrEqual(1 - 1e-9);
@@ -217,7 +225,7 @@ describe('VisibilityPolygon', () => {
           // The central block covers [2, 3]²; put the origin on one of its faces.
           const ox = [2 + f, 3, 2 + f, 2][face]!;
           const oy = [2, 2 + f, 3, 2 + f][face]!;
-          const n = vis.compute(out, ox, oy, angle, Math.PI, 10);
+          const n = vis.compute(out, cone(ox, oy, angle, Math.PI, 10));
           for (let i = 1; i < n; i++) {
             const x = out[i * 2]!;
             const y = out[i * 2 + 1]!;
@@ -234,7 +242,7 @@ describe('VisibilityPolygon', () => {
     const m = parse(['#####', '#...#', '#.#.#', '#...#', '#####']);
     const vis = build(m);
     const out = new Float64Array(vis.maxVertices() * 2);
-    const n = vis.compute(out, 2.3, 2.6, 1, Math.PI, 10);
+    const n = vis.compute(out, cone(2.3, 2.6, 1, Math.PI, 10));
     expect(n).toBeGreaterThan(3);
     for (let i = 1; i < n; i++) {
       expect(out[i * 2]!).toBeGreaterThanOrEqual(2 - 1e-9);
@@ -248,7 +256,7 @@ describe('VisibilityPolygon', () => {
     const m = parse(['#####', '#...#', '#...#', '#...#', '#####']);
     const vis = build(m);
     const out = new Float64Array(vis.maxVertices() * 2);
-    const n = vis.compute(out, 2.5, 2.5, 0, Math.PI, 10);
+    const n = vis.compute(out, cone(2.5, 2.5, 0, Math.PI, 10));
     // Origin, the start on the west wall (angle − π), the room's 4 corners, and the end back at the start.
     expect(n).toBe(7);
     expect([out[2], out[3]]).toEqual([1, 2.5]);
@@ -259,13 +267,13 @@ describe('VisibilityPolygon', () => {
   it('returns 0 for non-finite input or an empty cone, and cuts the boundary short when out is too small', () => {
     const vis = new VisibilityPolygon([{ ax: 0, ay: 3, bx: 10, by: 3 }]);
     const out = new Float64Array(200);
-    expect(vis.compute(out, Number.NaN, 0, 0, 1, 5)).toBe(0);
-    expect(vis.compute(out, 0, 0, Number.POSITIVE_INFINITY, 1, 5)).toBe(0);
-    expect(vis.compute(out, 0, 0, 0, 0, 5)).toBe(0);
-    expect(vis.compute(out, 0, 0, 0, 1, Number.NaN)).toBe(0);
-    expect(vis.compute(out, 0, 0, 0, 1, -1)).toBe(0);
+    expect(vis.compute(out, cone(Number.NaN, 0, 0, 1, 5))).toBe(0);
+    expect(vis.compute(out, cone(0, 0, Number.POSITIVE_INFINITY, 1, 5))).toBe(0);
+    expect(vis.compute(out, cone(0, 0, 0, 0, 5))).toBe(0);
+    expect(vis.compute(out, cone(0, 0, 0, 1, Number.NaN))).toBe(0);
+    expect(vis.compute(out, cone(0, 0, 0, 1, -1))).toBe(0);
     const small = new Float32Array(8);
-    expect(vis.compute(small, 1, 1, 1, 1, 5)).toBe(4);
+    expect(vis.compute(small, cone(1, 1, 1, 1, 5))).toBe(4);
     for (const v of small) expect(Number.isFinite(v)).toBe(true);
   });
 
