@@ -57,6 +57,7 @@ export {
   type CloneSafe,
   type FromBrain,
   findUncloneable,
+  type MessageListener,
   type MessagePortLike,
   type ToBrain,
 } from './ai/worker/protocol';

@@ -78,7 +78,7 @@ describe('brain in a real worker', () => {
     worker = new Worker(bootstrap, { eval: true });
     const w = worker;
     // Node's Worker is an EventEmitter; adapt it to the MessagePort shape the client expects.
-    const listeners = new Map<(e: { data: unknown }) => void, (data: unknown) => void>();
+    const listeners = new Map<unknown, (data: unknown) => void>();
     const port: MessagePortLike = {
       postMessage: (m) => w.postMessage(m),
       addEventListener: (_type, l) => {

@@ -2,7 +2,7 @@
  * The page side of an AI worker: posts snapshots without waiting, and keeps the latest intent for the game to
  * steer by.
  */
-import type { FromBrain, MessagePortLike, ToBrain } from './protocol';
+import { type FromBrain, type MessagePortLike, messageData, type ToBrain } from './protocol';
 
 /**
  * @example
@@ -26,7 +26,7 @@ export class BrainClient<C, S, I> {
   private readonly port: MessagePortLike;
   private seq = 0;
   private answered = -1;
-  private readonly listener = (event: { data: unknown }) => this.receive(event.data as FromBrain<I>);
+  private readonly listener = (event: object) => this.receive(messageData(event) as FromBrain<I>);
 
   constructor(port: MessagePortLike) {
     this.port = port;
@@ -61,6 +61,7 @@ export class BrainClient<C, S, I> {
   }
 
   private receive(message: FromBrain<I>): void {
+    if (typeof message !== 'object' || message === null) return;
     if (message.kind === 'ready') {
       this.ready = true;
       return;

@@ -2,7 +2,7 @@
  * The worker side: a pure message handler (callable from tests without a worker) and {@link serveBrain},
  * which connects it to a port.
  */
-import type { BrainFactory, FromBrain, MessagePortLike } from './protocol';
+import { type BrainFactory, type FromBrain, type MessagePortLike, messageData } from './protocol';
 
 /** Handles one message; returns the reply to post, or null for none. */
 export type BrainHandler<I> = (message: unknown) => FromBrain<I> | null;
@@ -68,8 +68,8 @@ export function createBrainHandler<C, S, I>(create: BrainFactory<C, S, I>): Brai
  */
 export function serveBrain<C, S, I>(port: MessagePortLike, create: BrainFactory<C, S, I>): () => void {
   const handle = createBrainHandler(create);
-  const listener = (event: { data: unknown }) => {
-    const reply = handle(event.data);
+  const listener = (event: object) => {
+    const reply = handle(messageData(event));
     if (reply === null) return;
     try {
       port.postMessage(reply);

@@ -42,8 +42,19 @@ export type BrainFactory<C, S, I> = (config: C) => Brain<S, I>;
  */
 export interface MessagePortLike {
   postMessage(message: unknown): void;
-  addEventListener(type: 'message', listener: (event: { data: unknown }) => void): void;
-  removeEventListener(type: 'message', listener: (event: { data: unknown }) => void): void;
+  addEventListener(type: 'message', listener: MessageListener): void;
+  removeEventListener(type: 'message', listener: MessageListener): void;
+}
+
+/**
+ * A `message` listener. Its event is typed `object` so that ports whose listeners take a DOM `MessageEvent` or
+ * a plain `Event` (Node's `worker_threads`) all fit; listeners read `event.data` from it.
+ */
+export type MessageListener = (event: object) => void;
+
+/** The payload of a message event. @internal */
+export function messageData(event: object): unknown {
+  return (event as { data?: unknown }).data;
 }
 
 /**
