@@ -132,7 +132,8 @@ export class PlayerController {
     if (input.jumpPressed) this.buffer = d.jumpBuffer;
     this.regrab = Math.max(0, this.regrab - dt);
     const feetY = f.position.y + f.feetOffset;
-    let grounded = this.probeGround();
+    // Ground as probed after the last world step (publish), so each step casts its foot rays once.
+    const grounded = f.grounded;
 
     if (!this.ladder && this.regrab === 0) {
       const l = findLadder(this.level.ladders, f.position.x, feetY);
@@ -142,7 +143,6 @@ export class PlayerController {
         this.ladder = l;
         this.body.setGravityScale(0);
         this.rising = false;
-        grounded = this.probeGround(); // a ladder top no longer holds the player once they climb down
       }
     }
 
@@ -166,7 +166,8 @@ export class PlayerController {
         this.body.setPosition({ x: f.position.x, y: l.y - f.feetOffset - 0.01 });
         vy = 0;
         this.leaveLadder();
-      } else if (climb > 0 && (grounded || feetY >= l.y + l.height)) {
+      } else if (climb > 0 && (feetY >= l.y + l.height - 0.02 || this.probeGround())) {
+        // Reached the floor at the foot of the ladder.
         vy = 0;
         this.leaveLadder();
       } else if (Math.abs(f.position.x - centre) > l.width / 2 + 0.15) {
