@@ -3,12 +3,14 @@
  * easystarjs, l1-path-finder) on random and maze grids, and a ~20-node behaviour tree against mistreevous.
  */
 import { createRequire } from 'node:module';
+import { BehaviourTree as MistreevousTree, State as MState } from 'mistreevous';
+import { buildTree } from '../src/ai/bt/buildTree';
+import { Status } from '../src/ai/bt/Status';
 import { findPath } from '../src/ai/findPath';
 import { Grid } from '../src/ai/Grid';
 import { GridPath } from '../src/ai/GridPath';
 import { mulberry32 } from '../src/math/random';
-import type { Report } from './harness.ts';
-import { time } from './harness.ts';
+import { bytesPerOp, type Report, time } from './harness.ts';
 
 const require = createRequire(import.meta.url);
 
@@ -227,5 +229,124 @@ export default function (report: Report): void {
     { name: '1024×1024 random 25%', width: 1024, height: 1024, tiles: randomTiles(1024, 1024, 3) },
     { name: '1024×1024 maze', width: 1023, height: 1023, tiles: mazeTiles(1023, 1023, 4) },
   ];
-  for (const c of cases) pathCase(report, c);
+  if (!process.env.BT_ONLY) for (const c of cases) pathCase(report, c);
+  treeCase(report);
+}
+
+/**
+ * The same 21-node tree in both libraries: alive? then a selector over chase / investigate / patrol / roam
+ * branches. The world's answers cycle with the tick so every branch runs, some actions stay RUNNING a while.
+ */
+function treeCase(report: Report): void {
+  let tick = 0;
+  const world = {
+    alive: () => true,
+    seesPlayer: () => tick % 5 === 0,
+    heardNoise: () => tick % 5 === 1,
+    atNoise: () => tick % 10 === 1,
+    hasPath: () => tick % 5 === 2,
+    running: () => tick % 3 !== 0,
+  };
+  const mdsl = `root {
+    sequence {
+      condition [alive]
+      selector {
+        sequence { condition [seesPlayer] action [chase] }
+        sequence { condition [heardNoise] flip { condition [atNoise] } action [moveToNoise] }
+        sequence { condition [hasPath] action [followPath] succeed { action [look] } action [pickNext] }
+        sequence { action [pickRandom] action [findPath] }
+      }
+    }
+  }`;
+  const ok = () => MState.SUCCEEDED;
+  const agent = {
+    ...world,
+    chase: ok,
+    moveToNoise: ok,
+    followPath: () => (world.running() ? MState.RUNNING : MState.SUCCEEDED),
+    look: () => MState.FAILED,
+    pickNext: ok,
+    pickRandom: ok,
+    findPath: ok,
+  };
+  const theirs = new MistreevousTree(mdsl, agent);
+
+  const cond = (name: string) => ({ type: 'Condition' as const, name });
+  const act = (name: string) => ({ type: 'Action' as const, name });
+  const done = () => Status.Success;
+  const ours = buildTree(
+    {
+      type: 'Sequence',
+      children: [
+        cond('alive'),
+        {
+          type: 'Selector',
+          children: [
+            { type: 'Sequence', children: [cond('seesPlayer'), act('chase')] },
+            {
+              type: 'Sequence',
+              children: [
+                cond('heardNoise'),
+                { type: 'Inverter', child: cond('atNoise') },
+                act('moveToNoise'),
+              ],
+            },
+            {
+              type: 'Sequence',
+              children: [
+                cond('hasPath'),
+                act('followPath'),
+                { type: 'Succeeder', child: act('look') },
+                act('pickNext'),
+              ],
+            },
+            { type: 'Sequence', children: [act('pickRandom'), act('findPath')] },
+          ],
+        },
+      ],
+    },
+    {
+      conditions: world,
+      actions: {
+        chase: done,
+        moveToNoise: done,
+        followPath: () => (world.running() ? Status.Running : Status.Success),
+        look: () => Status.Failure,
+        pickNext: done,
+        pickRandom: done,
+        findPath: done,
+      },
+    },
+  );
+  if (ours.nodes.length !== 20) throw new Error(`bench: tree has ${ours.nodes.length} nodes`);
+  const oursTick = () => {
+    tick++;
+    ours.tick(1 / 60);
+  };
+  const theirTick = () => {
+    tick++;
+    theirs.step();
+  };
+  const a = time(oursTick);
+  const b = time(theirTick);
+  report.add('ai/behaviour tree 20 nodes tick', 'ns/tick', a, {
+    peer: 'mistreevous',
+    peerSamples: b,
+    goal: '≥ 3× faster',
+    met: (m) => stats(b) / m >= 3,
+  });
+  // Settle the JIT first (its own compilation shows up as heap growth), then count over 100k ticks: a single
+  // 16-byte object per tick would read as ≥ 16; what remains is the harness's noise floor.
+  for (let i = 0; i < 200_000; i++) oursTick();
+  let sink = 0;
+  const floor = bytesPerOp(() => {
+    sink++;
+  }, 100_000);
+  report.add('ai/behaviour tree 20 nodes tick', 'bytes/tick', [bytesPerOp(oursTick, 100_000)], {
+    peer: 'mistreevous',
+    peerSamples: [bytesPerOp(theirTick, 100_000)],
+    goal: '0 (< 0.1 = noise)',
+    met: (m) => m < 0.1,
+  });
+  report.add('ai/bench noise floor (empty function)', 'bytes/op', [floor + sink * 0]);
 }
