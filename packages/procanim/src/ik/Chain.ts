@@ -194,7 +194,10 @@ export class Chain {
     this.side = -this.side;
     const x0 = this.xs[0]!;
     for (let i = 1; i <= this.boneCount; i++) this.xs[i] = 2 * x0 - this.xs[i]!;
-    this.baseAngle = Math.PI - this._baseAngle;
+    // cos(π − a) = −cos a, sin(π − a) = sin a, set exactly: every solver step is odd or even in x, so an
+    // exactly mirrored input gives an exactly mirrored answer, and rounding here would break that.
+    this._baseAngle = Math.PI - this._baseAngle;
+    this.baseCos = -this.baseCos;
   }
 
   /** Moves the whole chain rigidly so the root is at (x, y). Non-finite values are ignored. */
@@ -263,8 +266,10 @@ export class Chain {
     }
     const dx = this.xs[i + 1]! - this.xs[i]!;
     const dy = this.ys[i + 1]! - this.ys[i]!;
-    // atan2(cross, dot) is exact near 0 and π, unlike a difference of two atan2s.
-    return this.side * Math.atan2(ux * dy - uy * dx, ux * dx + uy * dy);
+    // atan2(cross, dot) is exact near 0 and π, unlike a difference of two atan2s. An exact fold reads π on
+    // both facings (atan2(+0, −1) = π would read −π when mirrored).
+    const a = this.side * Math.atan2(ux * dy - uy * dx, ux * dx + uy * dy);
+    return a === -Math.PI ? Math.PI : a;
   }
 
   /** True when every limited bone's local angle is within its limit, give or take `epsilon` radians. */

@@ -24,7 +24,17 @@ function localOf(chain: Chain, xs: Float64Array, ys: Float64Array, i: number): n
   }
   const dx = xs[i + 1]! - xs[i]!;
   const dy = ys[i + 1]! - ys[i]!;
-  return chain.side * Math.atan2(ux * dy - uy * dx, ux * dx + uy * dy);
+  return readLocal(chain.side, ux * dy - uy * dx, ux * dx + uy * dy);
+}
+
+/**
+ * side·atan2(cross, dot), in (−π, π]. An exact fold (cross = 0, dot < 0) reads π on both facings: the
+ * subtraction that forms cross gives +0 either way, and atan2(+0, −1) = π would read as −π when mirrored, so a
+ * blend would turn the mirrored fold the other way.
+ */
+function readLocal(side: number, cross: number, dot: number): number {
+  const a = side * Math.atan2(cross, dot);
+  return a === -Math.PI ? Math.PI : a;
 }
 
 /** Brings a local angle read in (−π, π] into [min, max] when it is a bound seen across the ±π cut. */
@@ -53,7 +63,7 @@ export function blendPose(chain: Chain, w: number): void {
     const sy = ys[i + 1]!;
     const bx = sx - jx;
     const by = sy - jy;
-    let to = side * Math.atan2(ux * by - uy * bx, ux * bx + uy * by);
+    let to = readLocal(side, ux * by - uy * bx, ux * bx + uy * by);
     let local = localOf(chain, px, py, i);
     if (chain.limited[i] === 1) {
       const min = chain.limitMin[i]!;

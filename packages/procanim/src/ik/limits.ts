@@ -11,6 +11,13 @@
  */
 import type { Chain } from './Chain';
 
+/**
+ * @internal
+ * Squared lengths at or below this count as zero: their components' squares have underflowed, so a square
+ * root of them no longer normalises a vector to unit length.
+ */
+export const TINY_SQ = 1e-200;
+
 /** @internal Stride of `Chain.limitData`. */
 export const LIMIT_STRIDE = 7;
 
@@ -77,6 +84,27 @@ export function clampDirection(
 }
 
 /**
+ * @internal
+ * Writes into {@link clamped} the unit direction at bone j's upper (`upper`) or lower bound, measured from
+ * the unit reference (ux, uy) read with `sign`.
+ */
+export function boundDirection(
+  chain: Chain,
+  j: number,
+  ux: number,
+  uy: number,
+  upper: boolean,
+  sign: number,
+): void {
+  const L = chain.limitData;
+  const k = j * LIMIT_STRIDE + (upper ? 2 : 0);
+  const cx = L[k]!;
+  const sy = sign * L[k + 1]!;
+  clamped.x = ux * cx - uy * sy;
+  clamped.y = uy * cx + ux * sy;
+}
+
+/**
  * Re-poses the chain from the root so every limit holds: each limited bone outside its range is turned to the
  * nearer bound (and its children with it, rigidly). Lengths are kept exactly; unlimited chains are untouched.
  *
@@ -95,7 +123,7 @@ export function applyLimits(chain: Chain): boolean {
     let dy = ys[i + 1]! - ys[i]!;
     const l = chain.lengths[i]!;
     const d2 = dx * dx + dy * dy;
-    if (d2 > 0) {
+    if (d2 > TINY_SQ) {
       const inv = 1 / Math.sqrt(d2);
       dx *= inv;
       dy *= inv;

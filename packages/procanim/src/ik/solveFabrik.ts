@@ -14,7 +14,7 @@ import { savePose } from './blend';
 import type { Chain } from './Chain';
 import { type IterativeIkOptions, resolveIterations, resolveTolerance, resolveWeight } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
-import { applyLimits, clampDirection, clamped } from './limits';
+import { applyLimits, clampDirection, clamped, TINY_SQ } from './limits';
 import { errorSq, finishSolve, pointAt, turnToward } from './solveSteps';
 
 /** Options of {@link solveFabrik}. */
@@ -105,7 +105,7 @@ function forwardPass(chain: Chain, tx: number, ty: number): void {
     let fx = px - xs[i]!;
     let fy = py - ys[i]!;
     const d2 = fx * fx + fy * fy;
-    if (d2 > 0) {
+    if (d2 > TINY_SQ) {
       inv = 1 / Math.sqrt(d2);
       fx *= inv;
       fy *= inv;
@@ -146,7 +146,7 @@ function backwardPass(chain: Chain, rootX: number, rootY: number): void {
     let dx = xs[i + 1]! - px;
     let dy = ys[i + 1]! - py;
     const d2 = dx * dx + dy * dy;
-    if (d2 > 0) {
+    if (d2 > TINY_SQ) {
       const inv = 1 / Math.sqrt(d2);
       dx *= inv;
       dy *= inv;

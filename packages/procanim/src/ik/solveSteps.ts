@@ -5,7 +5,7 @@
 import { blendPose } from './blend';
 import type { Chain } from './Chain';
 import { type IkResult, writeResult } from './IkResult';
-import { clampDirection, clamped } from './limits';
+import { boundDirection, clampDirection, clamped, TINY_SQ } from './limits';
 
 /** @internal Squared distance from the effector to (tx, ty). */
 export function errorSq(chain: Chain, tx: number, ty: number): number {
@@ -31,7 +31,7 @@ export function pointAt(chain: Chain, tx: number, ty: number): void {
     let dx = tx - xs[i]!;
     let dy = ty - ys[i]!;
     const d2 = dx * dx + dy * dy;
-    if (d2 > 0) {
+    if (d2 > TINY_SQ) {
       const inv = 1 / Math.sqrt(d2);
       dx *= inv;
       dy *= inv;
@@ -61,11 +61,16 @@ export function restoreLengths(chain: Chain): void {
   const ys = chain.ys;
   let ux = chain.baseCos;
   let uy = chain.baseSin;
+  // Directions come from the joints as they were: (ox, oy) is joint i before it was moved.
+  let ox = xs[0]!;
+  let oy = ys[0]!;
   for (let i = 0; i < chain.boneCount; i++) {
-    const dx = xs[i + 1]! - xs[i]!;
-    const dy = ys[i + 1]! - ys[i]!;
+    const nx = xs[i + 1]!;
+    const ny = ys[i + 1]!;
+    const dx = nx - ox;
+    const dy = ny - oy;
     const d2 = dx * dx + dy * dy;
-    if (d2 > 0) {
+    if (d2 > TINY_SQ) {
       const inv = 1 / Math.sqrt(d2);
       ux = dx * inv;
       uy = dy * inv;
@@ -73,6 +78,8 @@ export function restoreLengths(chain: Chain): void {
     const l = chain.lengths[i]!;
     xs[i + 1] = xs[i]! + ux * l;
     ys[i + 1] = ys[i]! + uy * l;
+    ox = nx;
+    oy = ny;
   }
 }
 
@@ -95,8 +102,9 @@ export function turnToward(chain: Chain, i: number, tx: number, ty: number, velo
   // The turn taking a onto b's direction: (a·b, a×b) / (|a||b|), a unit complex number (c, s).
   const dot = ax * bx + ay * by;
   const crs = ax * by - ay * bx;
-  const m = Math.sqrt(dot * dot + crs * crs);
-  if (m === 0) return;
+  const m2 = dot * dot + crs * crs;
+  if (m2 <= TINY_SQ) return;
+  const m = Math.sqrt(m2);
   let c = dot / m;
   let s = crs / m;
   if (velocity < 1) {
@@ -105,17 +113,35 @@ export function turnToward(chain: Chain, i: number, tx: number, ty: number, velo
     s = Math.sin(turn);
   }
   if (chain.limited[i] === 1) {
-    const l = chain.lengths[i]!;
-    const ox = (xs[i + 1]! - jx) / l;
-    const oy = (ys[i + 1]! - jy) / l;
+    // Unit vectors from the actual joints, not from the nominal lengths: a rotation built from a vector a
+    // hair too long would scale the chain, and the scaling would compound from frame to frame.
+    let ox = xs[i + 1]! - jx;
+    let oy = ys[i + 1]! - jy;
+    const inv = 1 / Math.sqrt(ox * ox + oy * oy);
+    ox *= inv;
+    oy *= inv;
     let ux = chain.baseCos;
     let uy = chain.baseSin;
     if (i > 0) {
-      const lp = chain.lengths[i - 1]!;
-      ux = (jx - xs[i - 1]!) / lp;
-      uy = (jy - ys[i - 1]!) / lp;
+      ux = jx - xs[i - 1]!;
+      uy = jy - ys[i - 1]!;
+      const invP = 1 / Math.sqrt(ux * ux + uy * uy);
+      ux *= invP;
+      uy *= invP;
     }
     if (clampDirection(chain, i, ux, uy, ox * c - oy * s, oy * c + ox * s, chain.side)) {
+      // Stop at the bound the turn runs into (the upper one when it turns toward positive local angles), not
+      // the one nearer the wished-for direction: a bone inside its range turning less than π crosses that
+      // bound, and stopping there keeps every CCD step from increasing the error. A bone a rounding error
+      // outside (sitting on a bound) keeps the nearer bound.
+      const nearX = clamped.x;
+      const nearY = clamped.y;
+      if (!clampDirection(chain, i, ux, uy, ox, oy, chain.side)) {
+        boundDirection(chain, i, ux, uy, chain.side * s > 0, chain.side);
+      } else {
+        clamped.x = nearX;
+        clamped.y = nearY;
+      }
       // The turn actually allowed: from the bone's old direction to the bound.
       c = ox * clamped.x + oy * clamped.y;
       s = ox * clamped.y - oy * clamped.x;

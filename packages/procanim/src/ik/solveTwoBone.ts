@@ -8,8 +8,11 @@ import { blendPose, savePose } from './blend';
 import type { Chain } from './Chain';
 import { type IkOptions, resolveTolerance, resolveWeight } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
-import { clampDirection, clamped } from './limits';
+import { clampDirection, clamped, TINY_SQ } from './limits';
 import { solveFabrik } from './solveFabrik';
+
+/** Lengths at or below this count as zero (see TINY_SQ). */
+const TINY = 1e-100;
 
 export interface TwoBoneOptions extends IkOptions {
   /**
@@ -68,17 +71,19 @@ export function solveTwoBone(
   const y0 = ys[0]!;
   let ux = tx - x0;
   let uy = ty - y0;
-  let d = Math.sqrt(ux * ux + uy * uy);
-  if (d > 0) {
+  const d2 = ux * ux + uy * uy;
+  let d = Math.sqrt(d2);
+  if (d2 > TINY_SQ) {
     ux /= d;
     uy /= d;
   } else {
     // Target on the root: any direction solves it; keep bone 0 where it is.
     ux = xs[1]! - x0;
     uy = ys[1]! - y0;
-    const l = Math.sqrt(ux * ux + uy * uy);
-    ux = l > 0 ? ux / l : chain.baseCos;
-    uy = l > 0 ? uy / l : chain.baseSin;
+    const l2 = ux * ux + uy * uy;
+    const l = Math.sqrt(l2);
+    ux = l2 > TINY_SQ ? ux / l : chain.baseCos;
+    uy = l2 > TINY_SQ ? uy / l : chain.baseSin;
   }
   const reach = a + b;
   const soft = options?.softness;
@@ -93,11 +98,15 @@ export function solveTwoBone(
   if (d > reach) d = reach;
   else if (d < inner) d = inner;
   // Law of cosines for the middle joint's turn φ (bone 1 relative to bone 0): d² = a² + b² + 2ab·cos φ.
-  let c1 = (d * d - a * a - b * b) / (2 * a * b);
-  if (c1 > 1) c1 = 1;
-  else if (c1 < -1) c1 = -1;
+  // 1 + cos φ and 1 − cos φ are formed as products of differences, (d − |a−b|)(d + |a−b|)/2ab and
+  // (a+b − d)(a+b + d)/2ab, so sin φ = √((1 + cos φ)(1 − cos φ)) keeps its digits near straight and folded,
+  // where √(1 − cos²φ) would lose half of them.
+  const ab2 = 2 * a * b;
+  const onePlus = ((d - inner) * (d + inner)) / ab2;
+  const oneMinus = ((reach - d) * (reach + d)) / ab2;
+  let c1 = (onePlus - oneMinus) / 2;
   // Bone 0 turning by +σ off the line means the middle joint turns back by −σ.
-  let s1 = -sigma * Math.sqrt(1 - c1 * c1);
+  let s1 = -sigma * Math.sqrt(onePlus * oneMinus);
   if (chain.limited[1] === 1 && clampDirection(chain, 1, 1, 0, c1, s1, side)) {
     // This side breaks the middle joint's limit: take the other side if it fits, else the nearer bound.
     if (!clampDirection(chain, 1, 1, 0, c1, -s1, side)) s1 = -s1;
@@ -106,39 +115,58 @@ export function solveTwoBone(
       s1 = clamped.y;
     }
   }
-  // The effector in bone 0's frame is e = (a + b·cos φ, b·sin φ); bone 0 points along u turned back by e's angle.
+  // The effector in bone 0's frame is e = (a + b·cos φ, b·sin φ); bone 0 points along u turned back by e's
+  // angle: d = u·ê + u⊥·(−ê_y) with ê = e/|e|. Without limits |e| = d; dividing by |e| keeps d a unit vector.
   const ex = a + b * c1;
-  const ey = b * s1;
-  const el = Math.sqrt(ex * ex + ey * ey);
+  let ey = b * s1;
+  let el = Math.sqrt(ex * ex + ey * ey);
+  // |e| ≥ |a − b| > 0 unless the bones are equal and fully folded (then e ≈ 0 and bone 0 keeps u).
   let dx = ux;
   let dy = uy;
-  if (el > 0) {
+  if (el > TINY) {
     dx = (ux * ex + uy * ey) / el;
     dy = (uy * ex - ux * ey) / el;
   }
-  let bx: number;
-  let by: number;
+  let bx = dx * c1 - dy * s1;
+  let by = dy * c1 + dx * s1;
   if (chain.limited[0] === 1 && clampDirection(chain, 0, chain.baseCos, chain.baseSin, dx, dy, side)) {
-    dx = clamped.x;
-    dy = clamped.y;
-    // Bone 0 is held by its limit: bone 1 aims straight at the target from where the middle joint now is.
-    bx = tx - (x0 + a * dx);
-    by = ty - (y0 + a * dy);
-    const bl = Math.sqrt(bx * bx + by * by);
-    if (bl > 0) {
-      bx /= bl;
-      by /= bl;
-    } else {
-      bx = dx;
-      by = dy;
+    // Bone 0's limit rules this side out. The mirror-image bend reaches the same point: take it if both
+    // joints allow it.
+    let solvedOther = false;
+    if (s1 !== 0 && (chain.limited[1] === 0 || !clampDirection(chain, 1, 1, 0, c1, -s1, side))) {
+      ey = -ey;
+      el = Math.sqrt(ex * ex + ey * ey);
+      const ox = el > TINY ? (ux * ex + uy * ey) / el : ux;
+      const oy = el > TINY ? (uy * ex - ux * ey) / el : uy;
+      if (!clampDirection(chain, 0, chain.baseCos, chain.baseSin, ox, oy, side)) {
+        dx = ox;
+        dy = oy;
+        s1 = -s1;
+        bx = dx * c1 - dy * s1;
+        by = dy * c1 + dx * s1;
+        solvedOther = true;
+      }
     }
-    if (chain.limited[1] === 1 && clampDirection(chain, 1, dx, dy, bx, by, side)) {
-      bx = clamped.x;
-      by = clamped.y;
+    if (!solvedOther) {
+      // Bone 0 is held by its limit: bone 1 aims straight at the target from where the middle joint now is.
+      clampDirection(chain, 0, chain.baseCos, chain.baseSin, dx, dy, side);
+      dx = clamped.x;
+      dy = clamped.y;
+      bx = tx - (x0 + a * dx);
+      by = ty - (y0 + a * dy);
+      const bl = Math.sqrt(bx * bx + by * by);
+      if (bl > TINY) {
+        bx /= bl;
+        by /= bl;
+      } else {
+        bx = dx;
+        by = dy;
+      }
+      if (chain.limited[1] === 1 && clampDirection(chain, 1, dx, dy, bx, by, side)) {
+        bx = clamped.x;
+        by = clamped.y;
+      }
     }
-  } else {
-    bx = dx * c1 - dy * s1;
-    by = dy * c1 + dx * s1;
   }
   const x1 = x0 + a * dx;
   const y1 = y0 + a * dy;
