@@ -66,6 +66,8 @@ export class Grid {
   readonly walk: Uint8Array;
   /** Padded cost multipliers. @internal */
   readonly cost: Float32Array;
+  /** Cells whose cost is not 1; while 0, 8-way searches may use jump point search. @internal */
+  costlyCells = 0;
   /** Increments on every change of walkability or cost, so caches (paths, copies) can tell they are stale. */
   version = 0;
   private labels: Int32Array | null = null;
@@ -155,8 +157,7 @@ export class Grid {
       for (let x = 0; x < data.width; x++) {
         const i = (y + 1) * grid.stride + x + 1;
         grid.walk[i] = data.walkable[y * data.width + x] ? 1 : 0;
-        const c = data.cost[y * data.width + x]!;
-        grid.cost[i] = c >= 1 && Number.isFinite(c) ? c : 1;
+        grid.setCost(x, y, data.cost[y * data.width + x]!);
       }
     return grid;
   }
@@ -212,7 +213,11 @@ export class Grid {
    */
   setCost(x: number, y: number, cost: number): boolean {
     if (!this.inBounds(x, y) || !(cost >= 1) || !Number.isFinite(cost)) return false;
-    this.cost[(y + 1) * this.stride + x + 1] = cost;
+    const i = (y + 1) * this.stride + x + 1;
+    const old = this.cost[i]!;
+    this.cost[i] = cost;
+    // Float32 storage: compare what was stored, not what was asked for.
+    this.costlyCells += (this.cost[i] !== 1 ? 1 : 0) - (old !== 1 ? 1 : 0);
     this.version++;
     return true;
   }

@@ -4,6 +4,7 @@
  */
 import type { Grid } from './Grid';
 import type { GridPath } from './GridPath';
+import { jumpDiagonal, jumpStraight } from './jumpPoint';
 import { smoothPath } from './smoothPath';
 
 /** State of a {@link PathSearch}. */
@@ -35,6 +36,11 @@ export interface PathOptions {
   heuristic?: Heuristic;
   /** Replace the cell-centre waypoints with string-pulled corners (grid line of sight). [default: false] */
   smooth?: boolean;
+  /**
+   * Use jump point search when it applies (8-way on a grid whose costs are all 1): the same shortest lengths,
+   * far fewer expanded nodes. The budget of `step` then counts expanded jump points. [default: true]
+   */
+  jump?: boolean;
 }
 
 const SQRT2 = Math.SQRT2;
@@ -71,6 +77,7 @@ export class PathSearch {
   private eight = true;
   private heuristic = 0;
   private smooth = false;
+  private jump = false;
   private version = -1;
 
   constructor(grid: Grid) {
@@ -103,6 +110,7 @@ export class PathSearch {
     this.eight = connectivity === 8;
     this.heuristic = code;
     this.smooth = options.smooth === true;
+    this.jump = options.jump !== false && this.eight && this.grid.costlyCells === 0;
     this.expanded = 0;
     this.heapSize = 0;
     const grid = this.grid;
@@ -139,6 +147,7 @@ export class PathSearch {
       const g = this.goalCell;
       return this.start((s % sc) - 1, ((s / sc) | 0) - 1, (g % sc) - 1, ((g / sc) | 0) - 1, this.options());
     }
+    if (this.jump) return this.stepJump(budget);
     const { walk, cost, stride } = this.grid;
     const { g, stamp } = this;
     const closed = this.gen + 1;
@@ -190,14 +199,31 @@ export class PathSearch {
     const { parent } = this;
     const grid = this.grid;
     const { stride, width } = grid;
+    // Parents are neighbours for A* and whole straight or diagonal runs for jump search: walk each run cell by cell.
     let n = 1;
-    for (let c = this.goalCell; c !== this.startCell; c = parent[c]!) n++;
+    for (let c = this.goalCell; c !== this.startCell; c = parent[c]!) {
+      const p = parent[c]!;
+      const dy = Math.abs(((c / stride) | 0) - ((p / stride) | 0));
+      const dx = Math.abs((c % stride) - (p % stride));
+      n += dx > dy ? dx : dy;
+    }
     out.reserve(n);
+    const cells = out.cells;
     let i = n;
-    for (let c = this.goalCell; ; c = parent[c]!) {
-      const y = ((c / stride) | 0) - 1;
-      out.cells[--i] = y * width + (c % stride) - 1;
-      if (c === this.startCell) break;
+    const put = (c: number) => {
+      cells[--i] = (((c / stride) | 0) - 1) * width + (c % stride) - 1;
+    };
+    put(this.goalCell);
+    for (let c = this.goalCell; c !== this.startCell; ) {
+      const p = parent[c]!;
+      const sy = Math.sign(((p / stride) | 0) - ((c / stride) | 0));
+      const sx = Math.sign((p % stride) - (c % stride));
+      const step = sx + sy * stride;
+      for (let k = c + step; ; k += step) {
+        put(k);
+        if (k === p) break;
+      }
+      c = p;
     }
     out.found = true;
     out.length = n;
@@ -216,8 +242,83 @@ export class PathSearch {
     return out;
   }
 
+  /** The expansion loop of jump point search (8-way, unit costs). */
+  private stepJump(budget: number): SearchStatus {
+    const stride = this.grid.stride;
+    const { stamp, parent } = this;
+    const closed = this.gen + 1;
+    const goal = this.goalCell;
+    let left = budget;
+    while (this.heapSize > 0) {
+      if (left <= 0) return SearchStatus.Running;
+      const cur = this.pop();
+      stamp[cur] = closed;
+      if (cur === goal) {
+        this.status = SearchStatus.Found;
+        return this.status;
+      }
+      left--;
+      this.expanded++;
+      const p = parent[cur]!;
+      if (p === cur) {
+        // the start: every direction
+        this.jumpFrom(cur, 1, 0);
+        this.jumpFrom(cur, -1, 0);
+        this.jumpFrom(cur, 0, stride);
+        this.jumpFrom(cur, 0, -stride);
+        this.jumpFrom(cur, 1, stride);
+        this.jumpFrom(cur, -1, stride);
+        this.jumpFrom(cur, 1, -stride);
+        this.jumpFrom(cur, -1, -stride);
+        continue;
+      }
+      // Direction of travel into cur; only its natural and possibly forced neighbours are scanned.
+      const cy = (cur / stride) | 0;
+      const py = (p / stride) | 0;
+      const dx = Math.sign(cur - cy * stride - (p - py * stride));
+      const dy = Math.sign(cy - py) * stride;
+      if (dx !== 0 && dy !== 0) {
+        this.jumpFrom(cur, dx, 0);
+        this.jumpFrom(cur, 0, dy);
+        this.jumpFrom(cur, dx, dy);
+      } else if (dx !== 0) {
+        this.jumpFrom(cur, dx, 0);
+        this.jumpFrom(cur, 0, stride);
+        this.jumpFrom(cur, 0, -stride);
+        this.jumpFrom(cur, dx, stride);
+        this.jumpFrom(cur, dx, -stride);
+      } else {
+        this.jumpFrom(cur, 0, dy);
+        this.jumpFrom(cur, 1, 0);
+        this.jumpFrom(cur, -1, 0);
+        this.jumpFrom(cur, 1, dy);
+        this.jumpFrom(cur, -1, dy);
+      }
+    }
+    this.status = SearchStatus.NoPath;
+    return this.status;
+  }
+
+  /** Scans from `cur` by offset dx + dy and relaxes the jump point found, if any. */
+  private jumpFrom(cur: number, dx: number, dy: number): void {
+    const { walk, stride } = this.grid;
+    const goal = this.goalCell;
+    let j: number;
+    if (dx === 0) j = jumpStraight(walk, cur, dy, 1, goal);
+    else if (dy === 0) j = jumpStraight(walk, cur, dx, stride, goal);
+    else j = jumpDiagonal(walk, cur, dx, dy, stride, goal);
+    if (j < 0) return;
+    const steps = (j - cur) / (dx + dy);
+    this.relax(j, this.g[cur]! + (dx !== 0 && dy !== 0 ? steps * SQRT2 : steps), cur);
+  }
+
   private options(): PathOptions {
-    return { connectivity: this.eight ? 8 : 4, heuristic: HEURISTICS[this.heuristic], smooth: this.smooth };
+    return {
+      connectivity: this.eight ? 8 : 4,
+      heuristic: HEURISTICS[this.heuristic],
+      smooth: this.smooth,
+      jump: this.jump,
+    };
   }
 
   private restart(): void {

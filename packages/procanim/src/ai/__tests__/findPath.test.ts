@@ -39,13 +39,14 @@ const gridArb = fc.record({
   seed: fc.integer(),
   maze: fc.boolean(),
   eight: fc.boolean(),
+  jump: fc.boolean(),
   picks: fc.array(fc.tuple(fc.nat(), fc.nat(), fc.nat(), fc.nat()), { minLength: 1, maxLength: 6 }),
 });
 
 describe('findPath', () => {
   it('finds paths as short as a Dijkstra reference on random and maze grids, never cutting corners', () => {
     fc.assert(
-      fc.property(gridArb, ({ width, height, density, seed, maze, eight, picks }) => {
+      fc.property(gridArb, ({ width, height, density, seed, maze, eight, jump, picks }) => {
         const grid = maze ? mazeGrid(width, height, seed) : randomGrid(width, height, density, seed);
         const path = new GridPath(1);
         for (const [a, b, c, d] of picks) {
@@ -54,7 +55,7 @@ describe('findPath', () => {
           const gx = c % width;
           const gy = d % height;
           const ref = dijkstra(grid, sx, sy, eight)[gy * width + gx]!;
-          findPath(grid, { x: sx, y: sy }, { x: gx, y: gy }, { connectivity: eight ? 8 : 4 }, path);
+          findPath(grid, { x: sx, y: sy }, { x: gx, y: gy }, { connectivity: eight ? 8 : 4, jump }, path);
           if (!Number.isFinite(ref)) {
             expect(path.found).toBe(false);
             continue;
@@ -103,12 +104,14 @@ describe('findPath', () => {
     const scenarios = lines.slice(1).map((l) => l.split('\t'));
     expect(scenarios).toHaveLength(160);
     const path = new GridPath();
-    for (const s of scenarios) {
-      const [sx, sy, gx, gy, optimal] = [4, 5, 6, 7, 8].map((i) => Number(s[i]));
-      findPath(grid, { x: sx!, y: sy! }, { x: gx!, y: gy! }, {}, path);
-      expect(path.found).toBe(true);
-      expect(Math.abs(path.cost - optimal!)).toBeLessThan(1e-4);
-    }
+    for (const jump of [true, false])
+      for (const s of scenarios) {
+        const [sx, sy, gx, gy, optimal] = [4, 5, 6, 7, 8].map((i) => Number(s[i]));
+        findPath(grid, { x: sx!, y: sy! }, { x: gx!, y: gy! }, { jump }, path);
+        expect(path.found).toBe(true);
+        expect(Math.abs(path.cost - optimal!)).toBeLessThan(1e-4);
+        expect(Math.abs(walkPath(grid, path, true) - optimal!)).toBeLessThan(1e-4);
+      }
   });
 
   it('answers a blocked or walled-off goal without expanding a node', () => {
@@ -131,21 +134,35 @@ describe('findPath', () => {
     expect(hasLineOfSight(grid, 0.5, 0.5, 1.5, 1.5)).toBe(false);
   });
 
-  it('spreads a search over several budgeted steps with the same result, and can cancel', () => {
-    const grid = mazeGrid(41, 31, 3);
-    const whole = findPath(grid, { x: 0, y: 0 }, { x: 40, y: 30 });
-    const search = new PathSearch(grid);
-    search.start(0, 0, 40, 30);
-    let calls = 0;
-    while (search.step(25) === SearchStatus.Running) calls++;
-    expect(calls).toBeGreaterThan(3);
-    expect(search.status).toBe(SearchStatus.Found);
-    expect(search.writePath(new GridPath()).cost).toBeCloseTo(whole.cost, 12);
-    search.start(0, 0, 40, 30);
-    search.step(10);
-    search.cancel();
-    expect(search.step(1e9)).toBe(SearchStatus.Cancelled);
-    expect(search.writePath(new GridPath()).found).toBe(false);
+  for (const jump of [false, true])
+    it(`spreads a search over several budgeted steps with the same result, and can cancel (jump: ${jump})`, () => {
+      const grid = randomGrid(60, 40, 0.3, 3);
+      const whole = findPath(grid, { x: 0, y: 0 }, { x: 59, y: 39 }, { jump });
+      expect(whole.found).toBe(true);
+      const search = new PathSearch(grid);
+      search.start(0, 0, 59, 39, { jump });
+      let calls = 0;
+      while (search.step(3) === SearchStatus.Running) calls++;
+      expect(calls).toBeGreaterThan(3);
+      expect(search.status).toBe(SearchStatus.Found);
+      expect(search.writePath(new GridPath()).cost).toBeCloseTo(whole.cost, 12);
+      search.start(0, 0, 59, 39, { jump });
+      search.step(2);
+      search.cancel();
+      expect(search.step(1e9)).toBe(SearchStatus.Cancelled);
+      expect(search.writePath(new GridPath()).found).toBe(false);
+    });
+
+  it('expands fewer nodes with jump point search than with plain A*, for the same length', () => {
+    const grid = mazeGrid(81, 61, 5);
+    const a = new PathSearch(grid);
+    const b = new PathSearch(grid);
+    a.start(0, 0, 80, 60, { jump: false });
+    b.start(0, 0, 80, 60);
+    a.step();
+    b.step();
+    expect(b.expanded * 3).toBeLessThan(a.expanded);
+    expect(b.writePath(new GridPath()).cost).toBeCloseTo(a.writePath(new GridPath()).cost, 9);
   });
 
   it('restarts a running search on the new cells when the grid changes mid-search', () => {
