@@ -2,7 +2,8 @@
  * The motion director: the limbs of one group, a rule per state, fallbacks, gait coordination and events.
  * `animate(dt)` runs every limb's cycle (select at most once per rate, decide, move), then its IK solve.
  */
-import { copy, distance, isFiniteVec, type Vec2Like } from '../math/Vec2';
+import type { Chain } from '../ik/Chain';
+import { copy, isFiniteVec, type Vec2Like } from '../math/Vec2';
 import { Gait } from './Gait';
 import { Listeners } from './Listeners';
 import { Rule, type RuleDef } from './Rule';
@@ -199,8 +200,13 @@ export class MotionDirector {
 
   /** Advances every limb by `dt` seconds (clamped to [0, maxDt]; NaN counts as 0). Never throws for bad data. */
   animate(dt: number): void {
-    if (!(dt > 0)) dt = 0;
-    else if (dt > this.maxDt) dt = this.maxDt;
+    // The usual dt is passed on untouched: V8 then hands the caller's number to every part without boxing a
+    // new one per call, which a clamped copy would need.
+    if (dt > 0 && dt <= this.maxDt) this.run(dt);
+    else this.run(dt > this.maxDt ? this.maxDt : 0);
+  }
+
+  private run(dt: number): void {
     const targets = this.targets;
     // A NaN body would turn every selection into NaN: hold selections until it is finite again.
     const bodyOk = isFiniteVec(this.body.position) && isFiniteVec(this.body.velocity);
@@ -232,11 +238,16 @@ export class MotionDirector {
       if (!isFiniteVec(t.solverTarget)) copy(t.solverTarget, t.lastGoal);
     }
     this.output(t, dt);
-    if (t.stepping && distance(t.solverTarget, t.currentTarget) <= this.plantTolerance) this.plant(t, dt);
+    if (t.stepping) {
+      // Arithmetic inline, not through a helper: a double returned from a call V8 does not inline is boxed.
+      const dx = t.solverTarget.x - t.currentTarget.x;
+      const dy = t.solverTarget.y - t.currentTarget.y;
+      if (dx * dx + dy * dy <= this.plantTolerance * this.plantTolerance) this.plant(t, dt);
+    }
     const chain = t.chain;
     if (chain) {
       t.anchorPosition(anchorScratch);
-      chain.setRoot(anchorScratch.x, anchorScratch.y);
+      moveRoot(chain, anchorScratch);
       t.solve!(chain, t.goal, t.solveOptions);
     }
   }
@@ -278,7 +289,9 @@ export class MotionDirector {
     copy(t.stepFrom, t.solverTarget);
     copy(t.currentTarget, t.nextTarget);
     copy(t.bodyAtStep, this.body.position);
-    t.stepLength = distance(t.stepFrom, t.currentTarget);
+    const dx = t.currentTarget.x - t.stepFrom.x;
+    const dy = t.currentTarget.y - t.stepFrom.y;
+    t.stepLength = Math.sqrt(dx * dx + dy * dy);
     t.stepTime = 0;
     t.timeSinceStep = 0;
     t.pathIndex = 0;
@@ -297,7 +310,9 @@ export class MotionDirector {
     e.target = t;
     e.x = t.goal.x;
     e.y = t.goal.y;
-    e.speed = dt > 0 ? distance(t.goal, t.lastGoal) / dt : 0;
+    const dx = t.goal.x - t.lastGoal.x;
+    const dy = t.goal.y - t.lastGoal.y;
+    e.speed = dt > 0 ? Math.sqrt(dx * dx + dy * dy) / dt : 0;
     e.stepLength = t.stepLength;
     this.onPlanted.emit(e);
   }
@@ -333,6 +348,22 @@ export class MotionDirector {
         throw new Error(`MotionDirector.${method}: no limb ${show(l)} (there are ${this.targets.length})`);
       return l;
     });
+  }
+}
+
+/** `chain.setRoot(p.x, p.y)` without passing doubles through a call (see `plant` check above). */
+function moveRoot(chain: Chain, p: Vec2Like): void {
+  const x = p.x;
+  const y = p.y;
+  if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const dx = x - xs[0]!;
+  const dy = y - ys[0]!;
+  if (dx === 0 && dy === 0) return;
+  for (let i = 0; i <= chain.boneCount; i++) {
+    xs[i]! += dx;
+    ys[i]! += dy;
   }
 }
 

@@ -39,7 +39,7 @@ export interface TargetDef<O = unknown> {
   solve?(chain: Chain, target: Vec2Like, options?: O, out?: IkResult): IkResult;
   /** Options passed to `solve` every frame; make the object once. */
   solveOptions?: O;
-  /** Where the limb starts (all targets and the goal). [default: the chain's effector, else the anchor] */
+  /** Where the limb starts, planted (all targets and the goal). [default: the chain's effector, else the anchor, not planted] */
   start?: Vec2Like;
 }
 
@@ -91,8 +91,11 @@ export class Target {
 
   /** In the air: adopted a new current target and has not yet arrived. */
   stepping = false;
-  /** Holding on: planted and the last selection found somewhere to be (see {@link supportCount}). */
-  holding = true;
+  /**
+   * Holding on: planted, and the last selection found somewhere to be (see {@link supportCount}). A limb made
+   * with `start` begins planted there; one without begins in its rest pose, not holding, until it first plants.
+   */
+  holding = false;
   /** Seconds since the current step began. */
   stepTime = 0;
   /** Distance from `stepFrom` to `currentTarget` at the start of the step. */
@@ -162,6 +165,7 @@ export class Target {
       sy = this.solverTarget.y;
     }
     this.place(sx, sy);
+    this.holding = start !== undefined;
   }
 
   /** Puts every target of the limb at (x, y) and ends any step: a teleport. Non-finite values are ignored. */

@@ -2,7 +2,6 @@
  * Ready-made update conditions: when a limb adopts its next target. Factories run once at set-up; the
  * returned functions read a few fields of the target and allocate nothing.
  */
-import { distance } from '../math/Vec2';
 import type { UpdateCondition } from './Rule';
 
 function bound(where: string, name: string, v: number): number {
@@ -19,7 +18,13 @@ function bound(where: string, name: string, v: number): number {
  */
 export function distanceExceeds(maxDistance: number): UpdateCondition {
   const d = bound('distanceExceeds', 'maxDistance', maxDistance);
-  return (t) => distance(t.currentTarget, t.nextTarget) > d;
+  const d2 = d * d;
+  // Squared distances inline: no helper call returning a double (V8 boxes those when it does not inline).
+  return (t) => {
+    const dx = t.nextTarget.x - t.currentTarget.x;
+    const dy = t.nextTarget.y - t.currentTarget.y;
+    return dx * dx + dy * dy > d2;
+  };
 }
 
 /**
@@ -29,13 +34,23 @@ export function distanceExceeds(maxDistance: number): UpdateCondition {
 export function timeSinceStep(seconds: number, minDistance = 1e-3): UpdateCondition {
   const s = bound('timeSinceStep', 'seconds', seconds);
   const m = bound('timeSinceStep', 'minDistance', minDistance);
-  return (t) => t.timeSinceStep >= s && distance(t.currentTarget, t.nextTarget) >= m;
+  const m2 = m * m;
+  return (t) => {
+    const dx = t.nextTarget.x - t.currentTarget.x;
+    const dy = t.nextTarget.y - t.currentTarget.y;
+    return t.timeSinceStep >= s && dx * dx + dy * dy >= m2;
+  };
 }
 
 /** Step when the body has moved more than `maxDistance` since this limb's last step began. */
 export function bodyMoved(maxDistance: number): UpdateCondition {
   const d = bound('bodyMoved', 'maxDistance', maxDistance);
-  return (t) => distance(t.body.position, t.bodyAtStep) > d;
+  const d2 = d * d;
+  return (t) => {
+    const dx = t.body.position.x - t.bodyAtStep.x;
+    const dy = t.body.position.y - t.bodyAtStep.y;
+    return dx * dx + dy * dy > d2;
+  };
 }
 
 /** True when any of the conditions is (evaluated in order, stopping at the first true). */

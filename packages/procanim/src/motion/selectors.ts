@@ -7,7 +7,6 @@ import type { RandomFn } from '../math/random';
 import type { Vec2Like } from '../math/Vec2';
 import { createRayHit, type PhysicsAdapter, type QueryFilter } from '../physics/PhysicsAdapter';
 import type { TargetSelector } from './Rule';
-import type { Target } from './Target';
 
 /** Options every ray-casting selector shares. */
 export interface SelectorPhysics<H = unknown> {
@@ -27,7 +26,7 @@ const anchor: Vec2Like = { x: 0, y: 0 };
 
 function unitDown(down: Vec2Like | undefined, where: string): Vec2Like {
   const d = down ?? { x: 0, y: -1 };
-  const len = Math.hypot(d.x, d.y);
+  const len = Math.sqrt(d.x * d.x + d.y * d.y);
   if (!(len > 0) || !Number.isFinite(len))
     throw new Error(`${where}: 'down' must be a non-zero finite vector, got (${d.x}, ${d.y})`);
   return { x: d.x / len, y: d.y / len };
@@ -38,10 +37,6 @@ function nonNegative(where: string, name: string, v: number | undefined, fallbac
   if (typeof v !== 'number' || Number.isNaN(v) || v < 0)
     throw new Error(`${where}: '${name}' must be a number ≥ 0, got ${v}`);
   return v;
-}
-
-function reachOf(t: Target, fallback: number): number {
-  return t.chain ? t.chain.reach : fallback;
 }
 
 /** Options of {@link groundRaySelector}. */
@@ -93,12 +88,12 @@ export function groundRaySelector<H>(def: GroundRayDef<H>): TargetSelector {
     const ahead = along > minSpeed ? stride + jitter : along < -minSpeed ? -stride - jitter : 0;
     origin.x = anchor.x + fx * ahead - down.x * above;
     origin.y = anchor.y + fy * ahead - down.y * above;
-    const len = above + (length ?? 1.25 * reachOf(t, 1.6));
+    const len = above + (length ?? (t.chain ? 1.25 * t.chain.reach : 2));
     end.x = origin.x + down.x * len;
     end.y = origin.y + down.y * len;
     if (!physics.rayCast(origin, end, hit, filter)) return false;
-    const limit = maxReach ?? reachOf(t, Number.POSITIVE_INFINITY);
-    if (Math.hypot(hit.point.x - anchor.x, hit.point.y - anchor.y) > limit) return false;
+    const limit = maxReach ?? (t.chain ? t.chain.reach : Number.POSITIVE_INFINITY);
+    if (Math.sqrt((hit.point.x - anchor.x) ** 2 + (hit.point.y - anchor.y) ** 2) > limit) return false;
     t.nextTarget.x = hit.point.x;
     t.nextTarget.y = hit.point.y;
     t.normal.x = hit.normal.x;
@@ -163,7 +158,7 @@ export function scoredSearchSelector<H>(def: ScoredSearchDef<H>): TargetSelector
   const hit = createRayHit();
   return (t) => {
     t.anchorPosition(anchor);
-    const reach = maxReach ?? reachOf(t, 2 * radius);
+    const reach = maxReach ?? (t.chain ? t.chain.reach : 2 * radius);
     const v = t.body.velocity;
     const idealX = anchor.x + ix + v.x * lead;
     const idealY = anchor.y + iy + v.y * lead;
@@ -175,14 +170,17 @@ export function scoredSearchSelector<H>(def: ScoredSearchDef<H>): TargetSelector
     let bny = t.normal.y;
     let found = false;
     const cur = t.currentTarget;
-    if (t.holding && Math.hypot(cur.x - anchor.x, cur.y - anchor.y) <= reach) {
-      bestScore = -Math.hypot(cur.x - idealX, cur.y - idealY) + hysteresis;
+    if (t.holding && Math.sqrt((cur.x - anchor.x) ** 2 + (cur.y - anchor.y) ** 2) <= reach) {
+      bestScore = -Math.sqrt((cur.x - idealX) ** 2 + (cur.y - idealY) ** 2) + hysteresis;
       bx = cur.x;
       by = cur.y;
     }
     const next = t.nextTarget;
-    if ((next.x !== cur.x || next.y !== cur.y) && Math.hypot(next.x - anchor.x, next.y - anchor.y) <= reach) {
-      const s = -Math.hypot(next.x - idealX, next.y - idealY);
+    if (
+      (next.x !== cur.x || next.y !== cur.y) &&
+      Math.sqrt((next.x - anchor.x) ** 2 + (next.y - anchor.y) ** 2) <= reach
+    ) {
+      const s = -Math.sqrt((next.x - idealX) ** 2 + (next.y - idealY) ** 2);
       if (s > bestScore) {
         bestScore = s;
         bx = next.x;
@@ -196,14 +194,15 @@ export function scoredSearchSelector<H>(def: ScoredSearchDef<H>): TargetSelector
       const rho = r * Math.sqrt(random());
       const px = idealX + rho * Math.cos(a) - anchor.x;
       const py = idealY + rho * Math.sin(a) - anchor.y;
-      const len = Math.hypot(px, py);
+      const len = Math.sqrt(px * px + py * py);
       if (len === 0) continue;
       end.x = anchor.x + (px / len) * reach;
       end.y = anchor.y + (py / len) * reach;
       if (!physics.rayCast(anchor, end, hit, filter)) continue;
       found = true;
       const wall = Math.abs(hit.normal.x * down.x + hit.normal.y * down.y) < 0.5;
-      const s = -Math.hypot(hit.point.x - idealX, hit.point.y - idealY) + (wall ? wallBonus : 0);
+      const s =
+        -Math.sqrt((hit.point.x - idealX) ** 2 + (hit.point.y - idealY) ** 2) + (wall ? wallBonus : 0);
       if (s > bestScore) {
         bestScore = s;
         bx = hit.point.x;
@@ -249,7 +248,7 @@ export function nearestSurfaceSelector<H>(def: NearestSurfaceDef<H>): TargetSele
   const hit = createRayHit();
   return (t) => {
     t.anchorPosition(anchor);
-    const r = radius ?? reachOf(t, 1);
+    const r = radius ?? (t.chain ? t.chain.reach : 1);
     const phase = random() * ((2 * Math.PI) / rays);
     let best = Number.POSITIVE_INFINITY;
     for (let k = 0; k < rays; k++) {

@@ -51,7 +51,7 @@ export function stepArc(def: StepArcDef = {}): Transition {
       ? Number.POSITIVE_INFINITY
       : positive(where, 'maxHeight', def.maxHeight, 0, true);
   const up = def.up ?? { x: 0, y: 1 };
-  const ul = Math.hypot(up.x, up.y);
+  const ul = Math.sqrt(up.x * up.x + up.y * up.y);
   if (!(ul > 0) || !Number.isFinite(ul)) throw new Error(`${where}: 'up' must be a non-zero finite vector`);
   const ux = up.x / ul;
   const uy = up.y / ul;
@@ -79,7 +79,7 @@ export function stepArc(def: StepArcDef = {}): Transition {
 function moveBy(p: Vec2Like, tx: number, ty: number, budget: number): number {
   const dx = tx - p.x;
   const dy = ty - p.y;
-  const d = Math.hypot(dx, dy);
+  const d = Math.sqrt(dx * dx + dy * dy);
   if (d <= budget) {
     p.x = tx;
     p.y = ty;

@@ -293,7 +293,7 @@ export class MemoryAdapter implements PhysicsAdapter<MemoryShape> {
       const c = local[(i + 2) % n]!;
       if ((b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) < 0)
         throw new Error(`MemoryAdapter: polygon is not convex at vertex ${(i + 1) % n}`);
-      const len = Math.hypot(b.x - a.x, b.y - a.y);
+      const len = Math.sqrt((b.x - a.x) ** 2 + (b.y - a.y) ** 2);
       if (len === 0) throw new Error(`MemoryAdapter: polygon has a repeated vertex at ${i}`);
       s.vertices.push(a);
       s.normals.push({ x: (b.y - a.y) / len, y: -(b.x - a.x) / len });

@@ -42,7 +42,7 @@ export function rayVsSegment(
   if (t < 0 || t > maxT) return -1;
   const s = (wx * dy - wy * dx) / denom;
   if (s < 0 || s > 1) return -1;
-  const len = Math.hypot(ex, ey);
+  const len = Math.sqrt(ex * ex + ey * ey);
   if (len === 0) return -1;
   // Normal perpendicular to the segment, turned toward the ray's start (against d).
   let nx = ey / len;
@@ -85,7 +85,7 @@ export function rayVsCircle(
   if (t < 0 || t > maxT) return -1;
   const hx = sx + dx * t;
   const hy = sy + dy * t;
-  const len = Math.hypot(hx, hy);
+  const len = Math.sqrt(hx * hx + hy * hy);
   rayResult.fraction = t;
   rayResult.nx = len > 0 ? hx / len : 0;
   rayResult.ny = len > 0 ? hy / len : 0;

@@ -76,8 +76,12 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   private readonly stack: TreeNodeLike[] = [];
 
   // State of the fallback query callbacks, which are made once here rather than per call.
+  // Query state lives in fields: V8 boxes doubles passed to calls it does not inline, so the tree walks take
+  // no numeric arguments and a query allocates nothing.
   private qx = 0;
   private qy = 0;
+  private qdx = 0;
+  private qdy = 0;
   private qr = 0;
   private qFilter: QueryFilter<Fixture> | undefined = undefined;
   private qFound = false;
@@ -108,10 +112,12 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     if (!Number.isFinite(px + py + dx + dy) || (dx === 0 && dy === 0)) return false;
     this.qx = px;
     this.qy = py;
+    this.qdx = dx;
+    this.qdy = dy;
     this.rBest = 1;
     this.rHit = false;
     this.qFilter = filter;
-    if (this.fast) this.rayTree(px, py, dx, dy);
+    if (this.fast) this.rayTree();
     else {
       this.from.x = px;
       this.from.y = py;
@@ -132,12 +138,18 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
 
   overlapCircle(center: Vec2Like, radius: number, filter?: QueryFilter<Fixture>): boolean {
     const k = 1 / this.pixelsPerMeter;
-    return this.overlapQuery(center.x * k, center.y * k, radius * k, filter);
+    this.qx = center.x * k;
+    this.qy = center.y * k;
+    this.qr = radius * k;
+    return this.overlapQuery(filter);
   }
 
   containsPoint(point: Vec2Like, filter?: QueryFilter<Fixture>): boolean {
     const k = 1 / this.pixelsPerMeter;
-    return this.overlapQuery(point.x * k, point.y * k, 0, filter);
+    this.qx = point.x * k;
+    this.qy = point.y * k;
+    this.qr = 0;
+    return this.overlapQuery(filter);
   }
 
   private accepts(fixture: Fixture): boolean {
@@ -145,14 +157,14 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     return this.qFilter === undefined || this.qFilter(fixture);
   }
 
-  private overlapQuery(x: number, y: number, r: number, filter: QueryFilter<Fixture> | undefined): boolean {
+  private overlapQuery(filter: QueryFilter<Fixture> | undefined): boolean {
+    const x = this.qx;
+    const y = this.qy;
+    const r = this.qr;
     if (!Number.isFinite(x + y + r) || r < 0) return false;
-    this.qx = x;
-    this.qy = y;
-    this.qr = r;
     this.qFilter = filter;
     this.qFound = false;
-    if (this.fast) this.overlapTree(x, y, r);
+    if (this.fast) this.overlapTree();
     else {
       this.box.lowerBound.x = x - r;
       this.box.lowerBound.y = y - r;
@@ -164,12 +176,16 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     return this.qFound;
   }
 
-  private rayTree(px: number, py: number, dx: number, dy: number): void {
+  private rayTree(): void {
+    const px = this.qx;
+    const py = this.qy;
+    const dx = this.qdx;
+    const dy = this.qdy;
     const root = rootOf(this.world);
     if (!root) return;
     const stack = this.stack;
     // Separating axis of the segment (Gino van den Bergen, p. 80): |v·(p − c)| > |v|·h with v ⊥ d.
-    const len = Math.hypot(dx, dy);
+    const len = Math.sqrt(dx * dx + dy * dy);
     const vx = -dy / len;
     const vy = dx / len;
     const avx = Math.abs(vx);
@@ -189,8 +205,7 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       if (Math.abs(vx * (px - cx) + vy * (py - cy)) - (avx * (hi.x - cx) + avy * (hi.y - cy)) > 0) continue;
       if (node.child1 === null || node.child1 === undefined) {
         const proxy = node.userData;
-        if (proxy && this.accepts(proxy.fixture))
-          this.rayFixture(proxy.fixture, proxy.childIndex, px, py, dx, dy);
+        if (proxy && this.accepts(proxy.fixture)) this.rayFixture(proxy.fixture, proxy.childIndex);
       } else {
         stack[sp++] = node.child1;
         if (node.child2) stack[sp++] = node.child2;
@@ -198,7 +213,10 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     }
   }
 
-  private overlapTree(x: number, y: number, r: number): void {
+  private overlapTree(): void {
+    const x = this.qx;
+    const y = this.qy;
+    const r = this.qr;
     const root = rootOf(this.world);
     if (!root) return;
     const stack = this.stack;
@@ -211,11 +229,7 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       if (x + r < lo.x || x - r > hi.x || y + r < lo.y || y - r > hi.y) continue;
       if (node.child1 === null || node.child1 === undefined) {
         const proxy = node.userData;
-        if (
-          proxy &&
-          this.accepts(proxy.fixture) &&
-          overlapsFixture(proxy.fixture, proxy.childIndex, x, y, r)
-        ) {
+        if (proxy && this.accepts(proxy.fixture) && this.overlapsFixture(proxy.fixture, proxy.childIndex)) {
           this.qFound = true;
           return;
         }
@@ -227,7 +241,11 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   }
 
   /** Exact ray test of one fixture child against the clipped ray; keeps the closest hit. */
-  private rayFixture(fixture: Fixture, child: number, px: number, py: number, dx: number, dy: number): void {
+  private rayFixture(fixture: Fixture, child: number): void {
+    const px = this.qx;
+    const py = this.qy;
+    const dx = this.qdx;
+    const dy = this.qdy;
     const shape = fixture.getShape() as Shape & ShapeInternals;
     const xf = fixture.getBody().getTransform();
     const best = this.rBest;
@@ -292,11 +310,55 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     return fraction;
   };
 
+  /** Exact circle (radius 0: point) test against one fixture child, in metres. Edges and chains have no inside. */
+  private overlapsFixture(fixture: Fixture, child: number): boolean {
+    const x = this.qx;
+    const y = this.qy;
+    const r = this.qr;
+    const shape = fixture.getShape() as Shape & ShapeInternals;
+    const xf = fixture.getBody().getTransform();
+    switch (shape.getType()) {
+      case 'circle': {
+        const c = shape.m_p;
+        const ddx = x - wx(xf, c);
+        const ddy = y - wy(xf, c);
+        const rr = shape.m_radius + r;
+        return ddx * ddx + ddy * ddy <= rr * rr;
+      }
+      case 'polygon':
+        return circleVsPolygon(
+          x,
+          y,
+          r,
+          shape.m_vertices,
+          shape.m_normals,
+          shape.m_count,
+          xf.p.x,
+          xf.p.y,
+          xf.q.c,
+          xf.q.s,
+        );
+      case 'edge': {
+        if (r <= 0) return false;
+        const a = shape.m_vertex1;
+        const b = shape.m_vertex2;
+        return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
+      }
+      case 'chain': {
+        if (r <= 0) return false;
+        const a = shape.m_vertices[child]!;
+        const b = shape.m_vertices[child + 1]!;
+        return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
+      }
+    }
+    return false;
+  }
+
   private readonly onQueryFixture = (fixture: Fixture): boolean => {
     if (!this.accepts(fixture)) return true;
     const count = fixture.getShape().getChildCount();
     for (let i = 0; i < count; i++) {
-      if (overlapsFixture(fixture, i, this.qx, this.qy, this.qr)) {
+      if (this.overlapsFixture(fixture, i)) {
         this.qFound = true;
         return false;
       }
@@ -311,45 +373,4 @@ function wx(xf: Transform, v: Vec2Like): number {
 
 function wy(xf: Transform, v: Vec2Like): number {
   return xf.p.y + xf.q.s * v.x + xf.q.c * v.y;
-}
-
-/** Exact circle (radius 0: point) test against one fixture child, in metres. Edges and chains have no inside. */
-function overlapsFixture(fixture: Fixture, child: number, x: number, y: number, r: number): boolean {
-  const shape = fixture.getShape() as Shape & ShapeInternals;
-  const xf = fixture.getBody().getTransform();
-  switch (shape.getType()) {
-    case 'circle': {
-      const c = shape.m_p;
-      const ddx = x - wx(xf, c);
-      const ddy = y - wy(xf, c);
-      const rr = shape.m_radius + r;
-      return ddx * ddx + ddy * ddy <= rr * rr;
-    }
-    case 'polygon':
-      return circleVsPolygon(
-        x,
-        y,
-        r,
-        shape.m_vertices,
-        shape.m_normals,
-        shape.m_count,
-        xf.p.x,
-        xf.p.y,
-        xf.q.c,
-        xf.q.s,
-      );
-    case 'edge': {
-      if (r <= 0) return false;
-      const a = shape.m_vertex1;
-      const b = shape.m_vertex2;
-      return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
-    }
-    case 'chain': {
-      if (r <= 0) return false;
-      const a = shape.m_vertices[child]!;
-      const b = shape.m_vertices[child + 1]!;
-      return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
-    }
-  }
-  return false;
 }

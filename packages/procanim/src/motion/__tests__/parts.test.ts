@@ -146,12 +146,14 @@ describe('aim', () => {
 
 describe('support', () => {
   it('counts the limbs that hold on', () => {
-    const d = new MotionDirector({ targets: [{}, {}, {}, {}] });
+    const planted = { start: { x: 0, y: 0 } };
+    // Limbs made with a start position begin planted; one without begins in the air.
+    const d = new MotionDirector({ targets: [planted, planted, planted, planted, {}] });
     expect(supportCount(d)).toBe(4);
     d.targets[0]!.stepping = true;
     d.targets[1]!.holding = false;
     expect(supportCount(d)).toBe(2);
-    expect(supportFraction(d)).toBe(0.5);
+    expect(supportFraction(d)).toBe(2 / 5);
   });
 });
 
