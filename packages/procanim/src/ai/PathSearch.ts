@@ -67,6 +67,9 @@ export class PathSearch {
   private readonly parent: Int32Array;
   private readonly stamp: Uint32Array;
   private readonly heap: Int32Array;
+  /** f and g of each heap entry, beside it: comparisons read the heap's own memory, not scattered cells. */
+  private readonly heapF: Float64Array;
+  private readonly heapG: Float64Array;
   private readonly heapPos: Int32Array;
   private heapSize = 0;
   private gen = 0;
@@ -88,6 +91,8 @@ export class PathSearch {
     this.parent = new Int32Array(n);
     this.stamp = new Uint32Array(n);
     this.heap = new Int32Array(n);
+    this.heapF = new Float64Array(n);
+    this.heapG = new Float64Array(n);
     this.heapPos = new Int32Array(n);
   }
 
@@ -361,75 +366,86 @@ export class PathSearch {
     if (st === gen) {
       const old = this.g[c]!;
       if (ng >= old) return;
+      const f = this.f[c]! - (old - ng);
       this.g[c] = ng;
-      this.f[c] = this.f[c]! - (old - ng);
+      this.f[c] = f;
       this.parent[c] = from;
-      this.up(this.heapPos[c]!);
+      this.up(this.heapPos[c]!, c, f, ng);
     } else if (st !== gen + 1) {
+      const f = ng + this.h(c);
       this.stamp[c] = gen;
       this.g[c] = ng;
-      this.f[c] = ng + this.h(c);
+      this.f[c] = f;
       this.parent[c] = from;
-      this.push(c);
+      this.up(this.heapSize++, c, f, ng);
     }
   }
 
-  /** Heap order: lower f first; on equal f the deeper node (larger g) first, which ends searches sooner. */
-  private less(a: number, b: number): boolean {
-    const fa = this.f[a]!;
-    const fb = this.f[b]!;
-    return fa < fb || (fa === fb && this.g[a]! > this.g[b]!);
-  }
-
   private push(c: number): void {
-    const i = this.heapSize++;
-    this.heap[i] = c;
-    this.heapPos[c] = i;
-    this.up(i);
+    this.up(this.heapSize++, c, this.f[c]!, this.g[c]!);
   }
 
   private pop(): number {
     const heap = this.heap;
     const top = heap[0]!;
-    const last = heap[--this.heapSize]!;
-    if (this.heapSize > 0) {
-      heap[0] = last;
-      this.heapPos[last] = 0;
-      this.down(0);
-    }
+    const last = --this.heapSize;
+    if (last > 0) this.down(heap[last]!, this.heapF[last]!, this.heapG[last]!);
     return top;
   }
 
-  private up(i: number): void {
-    const { heap, heapPos } = this;
-    const c = heap[i]!;
+  /**
+   * Moves entry (c, f, g) up from slot i. Heap order: lower f first; on equal f the deeper node (larger g)
+   * first, which ends searches sooner.
+   */
+  private up(i: number, c: number, f: number, g: number): void {
+    const { heap, heapF, heapG, heapPos } = this;
     while (i > 0) {
       const p = (i - 1) >> 1;
+      const pf = heapF[p]!;
+      if (pf < f || (pf === f && heapG[p]! >= g)) break;
       const pc = heap[p]!;
-      if (!this.less(c, pc)) break;
       heap[i] = pc;
+      heapF[i] = pf;
+      heapG[i] = heapG[p]!;
       heapPos[pc] = i;
       i = p;
     }
     heap[i] = c;
+    heapF[i] = f;
+    heapG[i] = g;
     heapPos[c] = i;
   }
 
-  private down(i: number): void {
-    const { heap, heapPos } = this;
+  /** Sifts entry (c, f, g) down from the root. */
+  private down(c: number, f: number, g: number): void {
+    const { heap, heapF, heapG, heapPos } = this;
     const size = this.heapSize;
-    const c = heap[i]!;
+    let i = 0;
     for (;;) {
       let k = 2 * i + 1;
       if (k >= size) break;
-      if (k + 1 < size && this.less(heap[k + 1]!, heap[k]!)) k++;
+      let kf = heapF[k]!;
+      let kg = heapG[k]!;
+      if (k + 1 < size) {
+        const rf = heapF[k + 1]!;
+        const rg = heapG[k + 1]!;
+        if (rf < kf || (rf === kf && rg > kg)) {
+          k++;
+          kf = rf;
+          kg = rg;
+        }
+      }
+      if (f < kf || (f === kf && g >= kg)) break;
       const kc = heap[k]!;
-      if (!this.less(kc, c)) break;
       heap[i] = kc;
+      heapF[i] = kf;
+      heapG[i] = kg;
       heapPos[kc] = i;
       i = k;
     }
     heap[i] = c;
+    heapF[i] = f;
+    heapG[i] = g;
     heapPos[c] = i;
   }
 }
