@@ -210,7 +210,7 @@ export class PathSearch {
       const p = parent[c]!;
       const dy = Math.abs(((c / stride) | 0) - ((p / stride) | 0));
       const dx = Math.abs((c % stride) - (p % stride));
-      n += dx > dy ? dx : dy;
+      n += Math.max(dx, dy);
     }
     out.reserve(n);
     const cells = out.cells;
