@@ -23,18 +23,18 @@ test('the game pauses when the window loses focus and resumes cleanly when it re
   const paused = (await game(page)).frame;
   await frames(page, 30);
   expect((await game(page)).frame).toBe(paused);
-  // Focus returns; count the physics steps of the next two rendered frames. Without the reset on resume the
-  // first frame alone would run the clamped maximum (6 steps) for the time spent paused.
+  // Focus returns; count the physics steps of the next rendered frame. Without the reset on resume it would run
+  // the clamped maximum (6 steps) for the time spent paused; with it, none (its delta starts from that frame).
   const steps = await page.evaluate(
     () =>
       new Promise<number>((resolve) => {
         const f0 = window.__game!.frame;
         window.dispatchEvent(new Event('focus'));
-        requestAnimationFrame(() => requestAnimationFrame(() => resolve(window.__game!.frame - f0)));
+        requestAnimationFrame(() => resolve(window.__game!.frame - f0));
       }),
   );
   expect((await game(page)).state).toBe('playing');
-  expect(steps).toBeLessThanOrEqual(3);
+  expect(steps).toBeLessThanOrEqual(1);
 });
 
 test('the game pauses when the tab is hidden and resumes when it is shown', async ({ page }) => {

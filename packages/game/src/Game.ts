@@ -9,6 +9,8 @@ import { World } from 'planck';
 import type { RandomFn, Vec2Like } from 'procanim';
 import { createLevelBodies } from './level/createLevelBodies';
 import { type Level, rectContains } from './level/Level';
+import { mergeTileEdges } from './level/tileEdges';
+import { type LightFrame, Lighting } from './light/Lighting';
 import { FixedStepClock } from './loop/FixedStepClock';
 import type { Input } from './loop/Input';
 import { createInputState } from './loop/InputState';
@@ -36,6 +38,19 @@ export interface GameDeps {
   random: RandomFn;
   /** Milliseconds, monotonic (`performance.now`). */
   now: () => number;
+  /**
+   * Builds what draws the player. [default: the temporary {@link PlaceholderFigure}] The procedural rig plugs
+   * in here (`(c) => new RigFigure({ physics: new PlanckAdapter(c.world), ladders: c.level.ladders, … })`).
+   */
+  createFigure?: (context: FigureContext) => PlayerFigure;
+}
+
+/** What a {@link PlayerFigure} may need: the physics world (foot ray casts), the body, the level, randomness. */
+export interface FigureContext {
+  world: World;
+  player: PlayerController;
+  level: Level;
+  random: RandomFn;
 }
 
 export class Game {
@@ -53,12 +68,14 @@ export class Game {
   readonly hand = { x: 0, y: 0 };
   /** World layer: scaled to pixels per metre and moved by the camera. */
   readonly worldLayer = new Container({ label: 'world' });
+  /** The light engineer's lightmap, composited over the world. */
+  readonly lighting: Lighting;
+  private readonly lightFrame: LightFrame;
   private readonly input = createInputState();
   private readonly drawAt = { x: 0, y: 0 };
   private readonly pointerWorld = { x: 0, y: 0 };
   private lastTime = -1;
   private autoPaused = false;
-  private startedAt = 0;
   private playTime = 0;
 
   constructor(private readonly deps: GameDeps) {
@@ -66,10 +83,25 @@ export class Game {
     createLevelBodies(this.world, level);
     this.player = new PlayerController(this.world, level);
     this.camera = new Camera(level.width, level.height);
-    const tiles = new TileLayer(app.renderer, level);
-    this.figure = new PlaceholderFigure();
+    const tiles = new TileLayer(level);
+    const context: FigureContext = { world: this.world, player: this.player, level, random: deps.random };
+    this.figure = deps.createFigure ? deps.createFigure(context) : new PlaceholderFigure();
     this.worldLayer.addChild(tiles.view, this.figure.view);
-    app.stage.addChild(this.worldLayer);
+    const exit = level.exit;
+    this.lighting = new Lighting({
+      renderer: app.renderer,
+      // The same merged edges as the colliders: what blocks the player blocks the light.
+      occluders: mergeTileEdges(level.solid, level.width, level.height),
+      exits: [{ x: exit.x + exit.width / 2, y: exit.y + exit.height / 2 }],
+      random: deps.random,
+    });
+    this.lightFrame = {
+      origin: this.hand,
+      angle: 0,
+      player: this.drawAt,
+      view: { x: 0, y: 0, width: 1, height: 1 },
+    };
+    app.stage.addChild(this.worldLayer, this.lighting.view);
     this.resize();
     this.camera.snapTo(this.player.frame.position);
     this.player.setAim(this.player.frame.position.x + 3, this.player.frame.position.y);
@@ -111,6 +143,7 @@ export class Game {
     const { width, height } = this.deps.app.screen;
     this.pixelsPerMetre = Math.max(16, height / VIEW_HEIGHT_M);
     this.camera.resize(width / this.pixelsPerMetre, height / this.pixelsPerMetre);
+    this.lighting.resize(width, height);
   }
 
   /** World metres → CSS pixels on the canvas. */
@@ -155,6 +188,13 @@ export class Game {
     this.figure.update(f, this.drawAt, frameDt);
     this.figure.hand(this.hand);
     this.flashlightAngle = Math.atan2(f.aim.y - this.hand.y, f.aim.x - this.hand.x);
+    const lf = this.lightFrame;
+    lf.angle = this.flashlightAngle;
+    lf.view.x = this.camera.left;
+    lf.view.y = this.camera.top;
+    lf.view.width = this.camera.viewWidth;
+    lf.view.height = this.camera.viewHeight;
+    this.lighting.update(frameDt, lf);
     if (playing) {
       this.updateTimer.add(this.deps.now() - t0);
       if (rectContains(this.deps.level.exit, f.position.x, f.position.y + f.feetOffset - 0.1)) this.win();
@@ -166,7 +206,6 @@ export class Game {
   }
 
   private aim(source: 'mouse' | 'stick', pointer: Vec2Like, stick: Vec2Like): void {
-    const f = this.player.frame;
     if (source === 'mouse') {
       this.camera.screenToWorld(pointer, this.pixelsPerMetre, this.pointerWorld);
     } else {
@@ -174,7 +213,6 @@ export class Game {
       this.pointerWorld.y = this.drawAt.y + stick.y * STICK_REACH;
     }
     this.player.setAim(this.pointerWorld.x, this.pointerWorld.y);
-    void f;
   }
 
   private setPlaying(): void {
@@ -184,7 +222,6 @@ export class Game {
     // Resume cleanly: no catch-up steps for the time spent paused.
     this.clock.resetAccumulator();
     this.lastTime = -1;
-    this.startedAt = this.deps.now();
     this.deps.screens.hide();
   }
 
@@ -192,6 +229,5 @@ export class Game {
     this.state = 'won';
     const s = Math.round(this.playTime);
     this.deps.screens.show('won', `Time: ${Math.floor(s / 60)}:${String(s % 60).padStart(2, '0')}`);
-    void this.startedAt;
   }
 }

@@ -57,8 +57,14 @@ async function main(api: GameTestApi, screens: Screens, setGame: (g: Game) => vo
   });
 
   const frame = (time: number): void => {
-    game.tick(time);
-    app.render();
+    try {
+      game.tick(time);
+      app.render();
+    } catch (err) {
+      // A bug, not a level problem: stop the loop and say what happened rather than freeze silently.
+      fail(err);
+      return;
+    }
     const f = game.player.frame;
     api.state = game.state;
     api.frame = game.clock.frame;
@@ -109,12 +115,14 @@ const api: GameTestApi = {
 };
 publishTestApi(api);
 
-main(api, screens, (g) => {
-  game = g;
-}).catch((err: unknown) => {
+function fail(err: unknown): void {
   const message = err instanceof Error ? err.message : String(err);
   console.error(message);
   api.error = message;
   api.ready = true;
   screens.show('error', message);
-});
+}
+
+main(api, screens, (g) => {
+  game = g;
+}).catch(fail);
