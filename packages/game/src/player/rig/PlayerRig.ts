@@ -28,13 +28,15 @@ import { CLIMB_STEP, rungCondition, rungSelector, rungTransition } from './climb
 import {
   dangleSelector,
   dangleTransition,
+  rollSpread,
   stanceOffset,
   stepDuration,
+  updateGait,
   walkCondition,
   walkSelector,
   walkTransition,
 } from './legParts';
-import { easing, placeTorso, type TorsoPose, turnHead } from './placeTorso';
+import { placeTorso, type TorsoPose, turnHead } from './placeTorso';
 import {
   AIM_REACH,
   ANKLE_HEIGHT,
@@ -86,6 +88,19 @@ const BOB_REACH = 0.985;
 const LEG_OPTIONS: TwoBoneOptions = { flip: true };
 const ARM_OPTIONS: TwoBoneOptions = {};
 
+/** Slack (m) above and below a ladder within which the climbing body still counts as on it. */
+const LADDER_SLACK = 0.6;
+
+/** Whether the body (centre x, soles y) is still on `ladder`: the cheap check before looking the ladder up. */
+function onLadder(ladder: Rect | undefined, x: number, soleY: number): boolean {
+  return (
+    ladder !== undefined &&
+    Math.abs(x - (ladder.x + ladder.width / 2)) <= ladder.width / 2 &&
+    soleY >= ladder.y - LADDER_SLACK &&
+    soleY <= ladder.y + ladder.height + LADDER_SLACK
+  );
+}
+
 /** @internal */
 const ray = { from: { x: 0, y: 0 }, to: { x: 0, y: 0 } };
 
@@ -125,9 +140,9 @@ export class PlayerRig<H = unknown> {
   private readonly hit = createRayHit();
   private readonly last = { x: Number.NaN, y: Number.NaN };
   private bob = 0;
+  /** Pelvis height of this frame before the bob, m. */
+  private rest = 0;
   private started = false;
-  private aimX = 1;
-  private aimY = 0;
 
   /** @throws Error naming the field when `def` is invalid. */
   constructor(def: PlayerRigDef<H>) {
@@ -186,7 +201,8 @@ export class PlayerRig<H = unknown> {
       ],
       blendTime: 0.15,
     });
-    const legs = { pose, physics: def.physics, ground: def.ground, random: def.random, maxDrop: MAX_BOB };
+    const random = def.random;
+    const legs = { pose, physics: def.physics, ground: def.ground, maxDrop: MAX_BOB };
     const grip = gripSelector(pose);
     this.director
       .addRule('default', {
@@ -218,6 +234,7 @@ export class PlayerRig<H = unknown> {
       const t = e.target;
       const vx = pose.velocity.x;
       pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP : stepDuration(vx < 0 ? -vx : vx);
+      if (t.index <= LEG_FAR) rollSpread(pose, t.index, random);
     });
     this.director.onPlanted.add((e) => {
       const t = e.target;
@@ -267,7 +284,9 @@ export class PlayerRig<H = unknown> {
       for (const c of this.arms) c.setMirrored(facing < 0);
     }
     const soleY = at.y + frame.feetOffset;
-    pose.ladder = frame.onLadder ? findLadder(this.ladders, at.x, soleY, 0.6) : undefined;
+    if (!frame.onLadder) pose.ladder = undefined;
+    else if (!onLadder(pose.ladder, at.x, soleY))
+      pose.ladder = findLadder(this.ladders, at.x, soleY, LADDER_SLACK);
 
     const state: RigState = frame.onLadder
       ? 'climb'
@@ -281,16 +300,14 @@ export class PlayerRig<H = unknown> {
     // Pelvis: over the body at standing height, lowered (bob) so that planted feet stay in reach.
     const rest = soleY - HIP_HEIGHT;
     pose.pelvis.x = at.x;
-    let drop = 0;
-    if (state === 'default' && !jumped) drop = this.footDrop(at.x, rest);
-    const rise = 1 - Math.exp(-BOB_RISE * dt);
-    this.bob = drop >= this.bob ? drop : this.bob + (drop - this.bob) * rise;
+    this.rest = rest;
+    this.settleBob(state === 'default' && !jumped, dt);
     pose.pelvis.y = rest + this.bob;
+    updateGait(pose);
 
-    const k = easing(dt, !this.started);
-    placeTorso(this.torso, pose, frame.aim, state === 'climb', k);
+    placeTorso(this.torso, pose, frame.aim, state === 'climb', dt, !this.started);
     this.aim(frame.aim);
-    turnHead(this.torso, facing, this.aimX, this.aimY, state === 'climb', k);
+    turnHead(this.torso, pose, state === 'climb', dt, !this.started);
     this.placeGrips();
 
     if (state !== this.director.state) this.enter(state);
@@ -311,18 +328,24 @@ export class PlayerRig<H = unknown> {
     return out;
   }
 
-  /** How far the pelvis must come down (≥ 0) so every planted foot is within reach. */
-  private footDrop(x: number, rest: number): number {
+  /**
+   * The bob: how far the pelvis must come down (≥ 0, at most MAX_BOB) so every planted foot is within reach of
+   * the hip — the inverted pendulum of walking, lowest with the feet spread. Drops at once, rises eased.
+   */
+  private settleBob(walking: boolean, dt: number): void {
+    const x = this.pose.pelvis.x;
+    const rest = this.rest;
     const reach = BOB_REACH * (THIGH + SHIN);
     let drop = 0;
-    for (let i = LEG_NEAR; i <= LEG_FAR; i++) {
+    for (let i = LEG_NEAR; walking && i <= LEG_FAR; i++) {
       const t = this.director.targets[i]!;
       if (t.stepping || t.memory !== CONTACT_GROUND) continue;
       const dx = Math.min(Math.abs(t.goal.x - x), reach);
       const need = t.goal.y - Math.sqrt(reach * reach - dx * dx) - rest;
       if (need > drop) drop = need;
     }
-    return Math.min(drop, MAX_BOB);
+    if (drop > MAX_BOB) drop = MAX_BOB;
+    this.bob = drop >= this.bob ? drop : this.bob + (drop - this.bob) * (1 - Math.exp(-BOB_RISE * dt));
   }
 
   /** Unit aim direction from the near shoulder; kept when the aim is not finite or on the shoulder. */
@@ -332,8 +355,8 @@ export class PlayerRig<H = unknown> {
     const dy = point.y - s.y;
     const d = Math.sqrt(dx * dx + dy * dy);
     if (!(d > 1e-6) || !Number.isFinite(d)) return;
-    this.aimX = dx / d;
-    this.aimY = dy / d;
+    this.pose.aimX = dx / d;
+    this.pose.aimY = dy / d;
   }
 
   private placeGrips(): void {
@@ -341,10 +364,10 @@ export class PlayerRig<H = unknown> {
     const s = pose.shoulders[0];
     const near = pose.grips[0];
     const far = pose.grips[1];
-    near.x = s.x + this.aimX * AIM_REACH;
-    near.y = s.y + this.aimY * AIM_REACH;
-    far.x = near.x - this.aimX * LAMP_GRIP_GAP;
-    far.y = near.y - this.aimY * LAMP_GRIP_GAP;
+    near.x = s.x + pose.aimX * AIM_REACH;
+    near.y = s.y + pose.aimY * AIM_REACH;
+    far.x = near.x - pose.aimX * LAMP_GRIP_GAP;
+    far.y = near.y - pose.aimY * LAMP_GRIP_GAP;
   }
 
   private enter(state: RigState): void {

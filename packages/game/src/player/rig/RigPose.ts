@@ -31,6 +31,15 @@ export interface RigPose {
   ladder: Rect | undefined;
   /** Seconds the current step of each limb lasts (written when the limb lifts). */
   readonly stepDuration: Float64Array;
+  /** Horizontal speed, m/s; a walking step's duration (s) and stride (m) at that speed (see `updateGait`). */
+  speed: number;
+  walkStep: number;
+  stride: number;
+  /** Random offset of each leg's next landing point, m: drawn once per step (steps vary). */
+  readonly spread: Float64Array;
+  /** Unit aim direction from the near shoulder (kept when the aim is unusable). */
+  aimX: number;
+  aimY: number;
 }
 
 export function createRigPose(): RigPose {
@@ -48,5 +57,11 @@ export function createRigPose(): RigPose {
     ],
     ladder: undefined,
     stepDuration: new Float64Array(4).fill(0.2),
+    speed: 0,
+    walkStep: 0.25,
+    stride: 0.1,
+    spread: new Float64Array(2),
+    aimX: 1,
+    aimY: 0,
   };
 }

@@ -54,6 +54,20 @@ export function strideLength(speed: number): number {
   return LAND_AHEAD + LIFT_BEHIND + speed * stepDuration(speed);
 }
 
+/** Writes the speed, step duration and stride of this frame into `pose` (once per frame, not per leg). */
+export function updateGait(pose: RigPose): void {
+  const vx = pose.velocity.x;
+  const speed = vx < 0 ? -vx : vx;
+  pose.speed = speed;
+  pose.walkStep = stepDuration(speed);
+  pose.stride = strideLength(speed);
+}
+
+/** Draws the random offset of leg `index`'s next landing point. */
+export function rollSpread(pose: RigPose, index: number, random: RandomFn): void {
+  pose.spread[index] = STEP_SPREAD * (2 * random() - 1);
+}
+
 /** Horizontal stance offset of a leg's foot from the pelvis when standing, m. */
 export function stanceOffset(index: number, facing: number): number {
   return index === LEG_NEAR ? facing * STANCE : -facing * STANCE;
@@ -64,7 +78,6 @@ export interface LegPartsDef<H> {
   physics: PhysicsAdapter<H>;
   /** Which shapes are ground (leave the player's own body out). */
   ground?: QueryFilter<H>;
-  random: RandomFn;
   /** How far the rig may lower the pelvis to reach a foothold, m. */
   maxDrop: number;
 }
@@ -81,20 +94,19 @@ const to = { x: 0, y: 0 };
  * ground within the leg's reach, so the director falls back.
  */
 export function walkSelector<H>(def: LegPartsDef<H>, stance = false): (t: Target) => boolean {
-  const { pose, physics, ground, random, maxDrop } = def;
+  const { pose, physics, ground, maxDrop } = def;
   const hit = createRayHit();
   const reach = THIGH + SHIN;
   return (t) => {
     const vx = pose.velocity.x;
-    const speed = vx < 0 ? -vx : vx;
     const hip = pose.pelvis;
     let x: number;
     let lead = 0;
-    if (!stance && speed > MIN_WALK_SPEED) {
+    if (!stance && pose.speed > MIN_WALK_SPEED) {
       const dir = vx > 0 ? 1 : -1;
-      lead = vx * stepDuration(speed);
-      x = hip.x + lead + dir * (LAND_AHEAD + STEP_SPREAD * (2 * random() - 1));
-    } else x = hip.x + stanceOffset(t.index, pose.facing);
+      lead = vx * pose.walkStep;
+      x = hip.x + lead + dir * (LAND_AHEAD + pose.spread[t.index]!);
+    } else x = hip.x + STANCE * (t.index === LEG_NEAR ? pose.facing : -pose.facing); // see stanceOffset
     from.x = x;
     from.y = hip.y - RAY_ABOVE;
     to.x = x;
@@ -118,8 +130,7 @@ export function walkSelector<H>(def: LegPartsDef<H>, stance = false): (t: Target
  */
 export function walkCondition(pose: RigPose, stance = false): (t: Target) => boolean {
   return (t) => {
-    const vx = pose.velocity.x;
-    const limit = stance ? RESTANCE : strideLength(vx < 0 ? -vx : vx);
+    const limit = stance ? RESTANCE : pose.stride;
     const dx = t.nextTarget.x - t.currentTarget.x;
     const dy = t.nextTarget.y - t.currentTarget.y;
     return dx * dx + dy * dy > limit * limit;

@@ -31,13 +31,18 @@ const MAX_HEAD = 0.45;
 /** Easing rate of the lean, 1/s. */
 const EASE = 10;
 
-/** Share of the way to the target pose to move this frame, 0..1 (1 on the first frame). */
-export function easing(dt: number, snap: boolean): number {
-  return snap ? 1 : 1 - Math.exp(-EASE * dt);
-}
-
-/** Places torso, neck, head and shoulders; `k` from {@link easing}. */
-export function placeTorso(out: TorsoPose, pose: RigPose, aim: Vec2Like, climbing: boolean, k: number): void {
+/**
+ * Places torso, neck, head and shoulders, easing the lean over `dt` seconds (`snap`: at once, the first frame).
+ */
+export function placeTorso(
+  out: TorsoPose,
+  pose: RigPose,
+  aim: Vec2Like,
+  climbing: boolean,
+  dt: number,
+  snap: boolean,
+): void {
+  const k = snap ? 1 : 1 - Math.exp(-EASE * dt);
   const p = out.pelvis;
   // The aim is on the facing side, so the lean is measured toward the facing side of upright.
   let lean = climbing ? 0.06 * pose.facing : angleDelta(UP, aimAngle(UP, p, aim, LEAN_WEIGHT));
@@ -60,15 +65,12 @@ export function placeTorso(out: TorsoPose, pose: RigPose, aim: Vec2Like, climbin
   far.y = out.shoulder.y;
 }
 
-/** Tilts the head toward the aim direction (a unit vector), more than the torso leans; level on a ladder. */
-export function turnHead(
-  out: TorsoPose,
-  facing: number,
-  aimX: number,
-  aimY: number,
-  climbing: boolean,
-  k: number,
-): void {
-  const head = climbing ? 0 : clamp(Math.atan2(aimY, aimX * facing) * HEAD_WEIGHT, -MAX_HEAD, MAX_HEAD);
+/** Tilts the head toward the aim direction (`pose.aimX/aimY`), more than the torso leans; level on a ladder. */
+export function turnHead(out: TorsoPose, pose: RigPose, climbing: boolean, dt: number, snap: boolean): void {
+  const k = snap ? 1 : 1 - Math.exp(-EASE * dt);
+  const facing = pose.facing;
+  const head = climbing
+    ? 0
+    : clamp(Math.atan2(pose.aimY, pose.aimX * facing) * HEAD_WEIGHT, -MAX_HEAD, MAX_HEAD);
   out.headAngle += (head * facing - out.headAngle) * k;
 }
