@@ -64,10 +64,10 @@ export class Chain {
   readonly limitData: Float64Array;
   /** @internal Any bone limited. */
   readonly hasLimits: boolean;
-  /** @internal cos/sin of baseAngle, kept in step with it. */
-  baseCos = 1;
+  /** @internal cos/sin of baseAngle, kept in step with it (initialised as doubles: they hold doubles). */
+  baseCos = 0.5;
   /** @internal */
-  baseSin = 0;
+  baseSin = 0.5;
   /** @internal +1 facing right, −1 mirrored: the sign local angles are read with. */
   side = 1;
   /** @internal Scratch pose (weight blending). */
@@ -75,7 +75,40 @@ export class Chain {
   /** @internal */
   readonly prevYs: Float64Array;
 
-  private _baseAngle = 0;
+  /** @internal The base angle itself (read by solvers without the getter). */
+  base = 0;
+
+  // Solver registers. A double passed to, or returned from, a function the optimiser did not inline is boxed
+  // into a fresh heap number, and an imported module binding may cost a getter call per read; a double field
+  // of the chain is neither. Solver steps therefore pass their numbers here. All @internal.
+  /** @internal Target of the solve in progress. */
+  tx = 0.5;
+  /** @internal */
+  ty = 0.5;
+  /** @internal Blend weight, reached distance and its square, CCD velocity. */
+  weight = 0.5;
+  /** @internal */
+  tolerance = 0.5;
+  /** @internal */
+  tolSq = 0.5;
+  /** @internal */
+  velocity = 0.5;
+  /** @internal Root saved across FABRIK's forward pass. */
+  rootX = 0.5;
+  /** @internal */
+  rootY = 0.5;
+  /** @internal Limit clamp: unit reference direction in, direction to clamp in, result out. */
+  refX = 0.5;
+  /** @internal */
+  refY = 0.5;
+  /** @internal */
+  dirX = 0.5;
+  /** @internal */
+  dirY = 0.5;
+  /** @internal */
+  outX = 0.5;
+  /** @internal */
+  outY = 0.5;
 
   /** @throws Error naming the field and the value when `def` is invalid. */
   constructor(def: ChainDef) {
@@ -168,12 +201,12 @@ export class Chain {
    * ignored.
    */
   get baseAngle(): number {
-    return this._baseAngle;
+    return this.base;
   }
 
   set baseAngle(a: number) {
     if (!Number.isFinite(a)) return;
-    this._baseAngle = a;
+    this.base = a;
     this.baseCos = Math.cos(a);
     this.baseSin = Math.sin(a);
   }
@@ -196,7 +229,7 @@ export class Chain {
     for (let i = 1; i <= this.boneCount; i++) this.xs[i] = 2 * x0 - this.xs[i]!;
     // cos(π − a) = −cos a, sin(π − a) = sin a, set exactly: every solver step is odd or even in x, so an
     // exactly mirrored input gives an exactly mirrored answer, and rounding here would break that.
-    this._baseAngle = Math.PI - this._baseAngle;
+    this.base = Math.PI - this.base;
     this.baseCos = -this.baseCos;
   }
 
@@ -223,7 +256,7 @@ export class Chain {
   setLocalAngles(angles: ArrayLike<number>): void {
     const xs = this.xs;
     const ys = this.ys;
-    let world = this._baseAngle;
+    let world = this.base;
     for (let i = 0; i < this.boneCount; i++) {
       const a = angles[i];
       world += this.side * (a !== undefined && Number.isFinite(a) ? a : this.localAngle(i));

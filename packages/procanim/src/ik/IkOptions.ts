@@ -20,18 +20,27 @@ export interface IterativeIkOptions extends IkOptions {
   iterations?: number;
 }
 
-/** @internal Weight in [0, 1]; anything not finite reads as the default 1. */
-export function resolveWeight(w: number | undefined): number {
-  if (w === undefined || !Number.isFinite(w)) return 1;
-  return w < 0 ? 0 : w > 1 ? 1 : w;
-}
-
-/** @internal Tolerance ≥ 0; anything not finite or negative reads as 0.001 × reach. */
-export function resolveTolerance(chain: Chain, t: number | undefined): number {
-  return t !== undefined && t >= 0 && Number.isFinite(t) ? t : chain.reach * 1e-3;
-}
-
-/** @internal Iterations as a non-negative integer; anything else reads as `fallback`. */
-export function resolveIterations(it: number | undefined, fallback: number): number {
-  return it !== undefined && it >= 0 && Number.isFinite(it) ? Math.floor(it) : fallback;
+/**
+ * @internal
+ * Reads the shared options into the chain's registers: `weight` in [0, 1] (anything not finite reads 1),
+ * `tolerance` ≥ 0 (anything not finite or negative reads 0.001 × reach) and `tolSq`. Returns the iteration
+ * cap, a non-negative integer (anything else reads `fallback`). Numbers go through the registers, not
+ * arguments or return values, so nothing is boxed even when this call is not inlined.
+ */
+export function readOptions(chain: Chain, options: IterativeIkOptions | undefined, fallback: number): number {
+  let w = 1;
+  let t = chain.reach * 1e-3;
+  let it = fallback;
+  if (options !== undefined) {
+    const ow = options.weight;
+    if (ow !== undefined && Number.isFinite(ow)) w = ow < 0 ? 0 : Math.min(ow, 1);
+    const ot = options.tolerance;
+    if (ot !== undefined && ot >= 0 && Number.isFinite(ot)) t = ot;
+    const oi = options.iterations;
+    if (oi !== undefined && oi >= 0 && Number.isFinite(oi)) it = Math.floor(oi);
+  }
+  chain.weight = w;
+  chain.tolerance = t;
+  chain.tolSq = t * t;
+  return it;
 }

@@ -14,45 +14,16 @@ export function savePose(chain: Chain): void {
   chain.prevYs.set(chain.ys);
 }
 
-/** Local angle of bone i of the pose in (xs, ys), read like `Chain.localAngle`. */
-function localOf(chain: Chain, xs: Float64Array, ys: Float64Array, i: number): number {
-  let ux = chain.baseCos;
-  let uy = chain.baseSin;
-  if (i > 0) {
-    ux = xs[i]! - xs[i - 1]!;
-    uy = ys[i]! - ys[i - 1]!;
-  }
-  const dx = xs[i + 1]! - xs[i]!;
-  const dy = ys[i + 1]! - ys[i]!;
-  return readLocal(chain.side, ux * dy - uy * dx, ux * dx + uy * dy);
-}
-
-/**
- * side·atan2(cross, dot), in (−π, π]. An exact fold (cross = 0, dot < 0) reads π on both facings: the
- * subtraction that forms cross gives +0 either way, and atan2(+0, −1) = π would read as −π when mirrored, so a
- * blend would turn the mirrored fold the other way.
- */
-function readLocal(side: number, cross: number, dot: number): number {
-  const a = side * Math.atan2(cross, dot);
-  return a === -Math.PI ? Math.PI : a;
-}
-
-/** Brings a local angle read in (−π, π] into [min, max] when it is a bound seen across the ±π cut. */
-function unwrapInto(a: number, min: number, max: number): number {
-  if (a > max) return a - TAU >= min - 1e-9 ? a - TAU : a;
-  if (a < min) return a + TAU <= max + 1e-9 ? a + TAU : a;
-  return a;
-}
-
-/** @internal Blends the saved pose (weight 0) toward the current one (weight 1), keeping the root. */
-export function blendPose(chain: Chain, w: number): void {
+/** @internal Blends the saved pose (weight 0) toward the current one (weight 1) by `chain.weight`, keeping the root. */
+export function blendPose(chain: Chain): void {
+  const w = chain.weight;
   const xs = chain.xs;
   const ys = chain.ys;
   const px = chain.prevXs;
   const py = chain.prevYs;
   const n = chain.boneCount;
   const side = chain.side;
-  let world = chain.baseAngle;
+  let world = chain.base;
   // The solved pose is overwritten joint by joint, so its previous joint and bone are carried along.
   let jx = xs[0]!;
   let jy = ys[0]!;
@@ -63,13 +34,29 @@ export function blendPose(chain: Chain, w: number): void {
     const sy = ys[i + 1]!;
     const bx = sx - jx;
     const by = sy - jy;
-    let to = readLocal(side, ux * by - uy * bx, ux * bx + uy * by);
-    let local = localOf(chain, px, py, i);
+    let to = side * Math.atan2(ux * by - uy * bx, ux * bx + uy * by);
+    // An exact fold (cross = 0, dot < 0) reads π on both facings: the subtraction forming the cross product
+    // gives +0 either way, and atan2(+0, −1) = π would read −π when mirrored and blend the other way round.
+    if (to === -Math.PI) to = Math.PI;
+    // The saved pose's local angle of bone i, read like Chain.localAngle.
+    let pux = chain.baseCos;
+    let puy = chain.baseSin;
+    if (i > 0) {
+      pux = px[i]! - px[i - 1]!;
+      puy = py[i]! - py[i - 1]!;
+    }
+    const pbx = px[i + 1]! - px[i]!;
+    const pby = py[i + 1]! - py[i]!;
+    let local = side * Math.atan2(pux * pby - puy * pbx, pux * pbx + puy * pby);
+    if (local === -Math.PI) local = Math.PI;
     if (chain.limited[i] === 1) {
       const min = chain.limitMin[i]!;
       const max = chain.limitMax[i]!;
-      local = unwrapInto(local, min, max);
-      to = unwrapInto(to, min, max);
+      // A limit touching ±π may see its own bound read from across the cut: bring both into [min, max].
+      if (local > max && local - TAU >= min - 1e-9) local -= TAU;
+      else if (local < min && local + TAU <= max + 1e-9) local += TAU;
+      if (to > max && to - TAU >= min - 1e-9) to -= TAU;
+      else if (to < min && to + TAU <= max + 1e-9) to += TAU;
       local += (to - local) * w;
     } else {
       let delta = to - local;

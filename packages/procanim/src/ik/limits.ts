@@ -34,26 +34,19 @@ export function packLimits(data: Float64Array, i: number, min: number, max: numb
   data[k + 6] = max - min > Math.PI ? 1 : 0;
 }
 
-/** @internal The direction written by {@link clampDirection}. Module scratch: copy it out at once. */
-export const clamped = { x: 0, y: 0 };
-
 /**
  * @internal
- * Clamps direction (dx, dy) so that its angle from the unit reference (ux, uy), read with `sign`
- * (+1 counter-clockwise, −1 clockwise), lies within bone j's limit. Writes the result into {@link clamped}:
- * (dx, dy) itself when inside, else the unit vector at the nearer bound. Returns true when it clamped.
+ * Clamps the direction in registers (dirX, dirY) so that its angle from the unit reference (refX, refY), read with
+ * `sign` (+1 counter-clockwise, −1 clockwise), lies within bone j's limit. Writes (outX, outY): the
+ * direction itself when inside, else the unit vector at the nearer bound. Returns true when it clamped.
  */
-export function clampDirection(
-  chain: Chain,
-  j: number,
-  ux: number,
-  uy: number,
-  dx: number,
-  dy: number,
-  sign: number,
-): boolean {
+export function clampDirection(chain: Chain, j: number, sign: number): boolean {
   const L = chain.limitData;
   const k = j * LIMIT_STRIDE;
+  const ux = chain.refX;
+  const uy = chain.refY;
+  const dx = chain.dirX;
+  const dy = chain.dirY;
   const lx = ux * dx + uy * dy;
   const ly = sign * (ux * dy - uy * dx);
   const cLo = L[k]!;
@@ -66,8 +59,8 @@ export function clampDirection(
   const belowHi = lx * sHi - ly * cHi >= 0;
   const inside = L[k + 6] === 1 ? aboveLo || belowHi : aboveLo && belowHi && lx * cM + ly * sM >= 0;
   if (inside) {
-    clamped.x = dx;
-    clamped.y = dy;
+    chain.outX = dx;
+    chain.outY = dy;
     return false;
   }
   let cx = cLo;
@@ -78,30 +71,25 @@ export function clampDirection(
   }
   // Back to world: local (cx, cy) in the frame (u, side-signed perpendicular of u).
   const sy = sign * cy;
-  clamped.x = ux * cx - uy * sy;
-  clamped.y = uy * cx + ux * sy;
+  chain.outX = ux * cx - uy * sy;
+  chain.outY = uy * cx + ux * sy;
   return true;
 }
 
 /**
  * @internal
- * Writes into {@link clamped} the unit direction at bone j's upper (`upper`) or lower bound, measured from
- * the unit reference (ux, uy) read with `sign`.
+ * Writes into (outX, outY) the unit direction at bone j's upper (`upper`) or lower bound, measured from the
+ * unit reference (refX, refY) read with `sign`.
  */
-export function boundDirection(
-  chain: Chain,
-  j: number,
-  ux: number,
-  uy: number,
-  upper: boolean,
-  sign: number,
-): void {
+export function boundDirection(chain: Chain, j: number, upper: boolean, sign: number): void {
   const L = chain.limitData;
   const k = j * LIMIT_STRIDE + (upper ? 2 : 0);
+  const ux = chain.refX;
+  const uy = chain.refY;
   const cx = L[k]!;
   const sy = sign * L[k + 1]!;
-  clamped.x = ux * cx - uy * sy;
-  clamped.y = uy * cx + ux * sy;
+  chain.outX = ux * cx - uy * sy;
+  chain.outY = uy * cx + ux * sy;
 }
 
 /**
@@ -132,10 +120,16 @@ export function applyLimits(chain: Chain): boolean {
       dx = ux;
       dy = uy;
     }
-    if (chain.limited[i] === 1 && clampDirection(chain, i, ux, uy, dx, dy, chain.side)) {
+    chain.refX = ux;
+    chain.refY = uy;
+    chain.dirX = dx;
+    chain.dirY = dy;
+    if (chain.limited[i] === 1 && clampDirection(chain, i, chain.side)) {
       // Turn the rest of the chain rigidly with the clamped bone: the children's local angles are kept.
-      const c = dx * clamped.x + dy * clamped.y;
-      const s = dx * clamped.y - dy * clamped.x;
+      const ox = chain.outX;
+      const oy = chain.outY;
+      const c = dx * ox + dy * oy;
+      const s = dx * oy - dy * ox;
       const px = xs[i]!;
       const py = ys[i]!;
       for (let j = i + 1; j <= n; j++) {
@@ -144,8 +138,8 @@ export function applyLimits(chain: Chain): boolean {
         xs[j] = px + rx * c - ry * s;
         ys[j] = py + rx * s + ry * c;
       }
-      dx = clamped.x;
-      dy = clamped.y;
+      dx = ox;
+      dy = oy;
       moved = true;
     }
     // Re-place the joint at the exact length, so rounding never accumulates along the chain.

@@ -9,10 +9,10 @@
 import type { Vec2Like } from '../math/Vec2';
 import { savePose } from './blend';
 import type { Chain } from './Chain';
-import { type IterativeIkOptions, resolveIterations, resolveTolerance, resolveWeight } from './IkOptions';
+import { type IterativeIkOptions, readOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
-import { applyLimits } from './limits';
-import { errorSq, finishSolve, pointAt, restoreLengths, turnToward } from './solveSteps';
+import { applyLimits, boundDirection, clampDirection, TINY_SQ } from './limits';
+import { finishSolve, pointAt, restoreLengths } from './solveSteps';
 
 /** Options of {@link solveCcd}. */
 export interface CcdOptions extends IterativeIkOptions {
@@ -46,40 +46,136 @@ export function solveCcd(
   if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
     return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
   }
-  const weight = resolveWeight(options?.weight);
-  const tolerance = resolveTolerance(chain, options?.tolerance);
-  const maxIterations = resolveIterations(options?.iterations, 10);
+  const maxIterations = readOptions(chain, options, 10);
+  const weight = chain.weight;
+  const tolerance = chain.tolerance;
   let velocity = options?.velocity ?? 1;
   if (!(velocity > 0)) velocity = velocity === 0 ? 0 : 1;
   else if (velocity > 1) velocity = 1;
-  if (weight === 0) return finishSolve(chain, tx, ty, 1, tolerance, 0, out);
+  chain.tx = tx;
+  chain.ty = ty;
+  chain.velocity = velocity;
+  if (weight === 0) {
+    chain.weight = 1;
+    return finishSolve(chain, 0, out);
+  }
   applyLimits(chain);
   if (weight < 1) savePose(chain);
-  const tolSq = tolerance * tolerance;
   let iterations = 0;
-  if (errorSq(chain, tx, ty) > tolSq) {
+  const n = chain.boneCount;
+  const ex = chain.xs[n]! - tx;
+  const ey = chain.ys[n]! - ty;
+  if (ex * ex + ey * ey > chain.tolSq) {
     const rx = tx - chain.xs[0]!;
     const ry = ty - chain.ys[0]!;
     const straight = chain.reach - tolerance;
     if (rx * rx + ry * ry >= straight * straight) {
-      pointAt(chain, tx, ty);
+      pointAt(chain);
       iterations = 1;
     } else if (velocity > 0) {
       while (iterations < maxIterations) {
         iterations++;
-        if (sweep(chain, tx, ty, velocity, tolSq)) break;
+        if (sweep(chain)) break;
       }
       restoreLengths(chain);
     }
   }
-  return finishSolve(chain, tx, ty, weight, tolerance, iterations, out);
+  return finishSolve(chain, iterations, out);
 }
 
 /** One CCD iteration, last joint first. Returns true as soon as the effector is within tolerance. */
-function sweep(chain: Chain, tx: number, ty: number, velocity: number, tolSq: number): boolean {
-  for (let i = chain.boneCount - 1; i >= 0; i--) {
-    turnToward(chain, i, tx, ty, velocity);
-    if (errorSq(chain, tx, ty) <= tolSq) return true;
+function sweep(chain: Chain): boolean {
+  const n = chain.boneCount;
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const tolSq = chain.tolSq;
+  for (let i = n - 1; i >= 0; i--) {
+    turnToward(chain, i);
+    const dx = xs[n]! - chain.tx;
+    const dy = ys[n]! - chain.ty;
+    if (dx * dx + dy * dy <= tolSq) return true;
   }
   return false;
+}
+
+/**
+ * @internal
+ * One CCD step: turns the chain beyond joint i about joint i so the effector swings toward the line from the
+ * joint to the target, by the fraction `velocity` of the full turn, clamped to bone i's limit. The children
+ * turn rigidly, so their local angles and limits are untouched.
+ */
+export function turnToward(chain: Chain, i: number): void {
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const n = chain.boneCount;
+  const jx = xs[i]!;
+  const jy = ys[i]!;
+  const ax = xs[n]! - jx;
+  const ay = ys[n]! - jy;
+  const bx = chain.tx - jx;
+  const by = chain.ty - jy;
+  // The turn taking a onto b's direction: (a·b, a×b) / (|a||b|), a unit complex number (c, s).
+  const dot = ax * bx + ay * by;
+  const crs = ax * by - ay * bx;
+  const m2 = dot * dot + crs * crs;
+  if (m2 <= TINY_SQ) return;
+  const m = Math.sqrt(m2);
+  let c = dot / m;
+  let s = crs / m;
+  const velocity = chain.velocity;
+  if (velocity < 1) {
+    const turn = Math.atan2(s, c) * velocity;
+    c = Math.cos(turn);
+    s = Math.sin(turn);
+  }
+  if (chain.limited[i] === 1) {
+    // Unit vectors from the actual joints, not from the nominal lengths: a rotation built from a vector a
+    // hair too long would scale the chain, and the scaling would compound from frame to frame.
+    let ox = xs[i + 1]! - jx;
+    let oy = ys[i + 1]! - jy;
+    const inv = 1 / Math.sqrt(ox * ox + oy * oy);
+    ox *= inv;
+    oy *= inv;
+    let ux = chain.baseCos;
+    let uy = chain.baseSin;
+    if (i > 0) {
+      ux = jx - xs[i - 1]!;
+      uy = jy - ys[i - 1]!;
+      const invP = 1 / Math.sqrt(ux * ux + uy * uy);
+      ux *= invP;
+      uy *= invP;
+    }
+    const side = chain.side;
+    chain.refX = ux;
+    chain.refY = uy;
+    chain.dirX = ox * c - oy * s;
+    chain.dirY = oy * c + ox * s;
+    if (clampDirection(chain, i, side)) {
+      // Stop at the bound the turn runs into (the upper one when it turns toward positive local angles), not
+      // the one nearer the wished-for direction: a bone inside its range turning less than π crosses that
+      // bound, and stopping there keeps every CCD step from increasing the error. A bone a rounding error
+      // outside (sitting on a bound) keeps the nearer bound.
+      const nearX = chain.outX;
+      const nearY = chain.outY;
+      chain.dirX = ox;
+      chain.dirY = oy;
+      if (!clampDirection(chain, i, side)) {
+        boundDirection(chain, i, side * s > 0, side);
+      } else {
+        chain.outX = nearX;
+        chain.outY = nearY;
+      }
+      // The turn actually allowed: from the bone's old direction to the bound.
+      const px = chain.outX;
+      const py = chain.outY;
+      c = ox * px + oy * py;
+      s = ox * py - oy * px;
+    }
+  }
+  for (let k = i + 1; k <= n; k++) {
+    const rx = xs[k]! - jx;
+    const ry = ys[k]! - jy;
+    xs[k] = jx + rx * c - ry * s;
+    ys[k] = jy + rx * s + ry * c;
+  }
 }

@@ -12,10 +12,11 @@
 import type { Vec2Like } from '../math/Vec2';
 import { savePose } from './blend';
 import type { Chain } from './Chain';
-import { type IterativeIkOptions, resolveIterations, resolveTolerance, resolveWeight } from './IkOptions';
+import { type IterativeIkOptions, readOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
-import { applyLimits, clampDirection, clamped, TINY_SQ } from './limits';
-import { errorSq, finishSolve, pointAt, turnToward } from './solveSteps';
+import { applyLimits, clampDirection, TINY_SQ } from './limits';
+import { turnToward } from './solveCcd';
+import { finishSolve, pointAt } from './solveSteps';
 
 /** Options of {@link solveFabrik}. */
 export interface FabrikOptions extends IterativeIkOptions {}
@@ -43,48 +44,65 @@ export function solveFabrik(
   if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
     return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
   }
-  const weight = resolveWeight(options?.weight);
-  const tolerance = resolveTolerance(chain, options?.tolerance);
-  const maxIterations = resolveIterations(options?.iterations, 10);
-  if (weight === 0) return finishSolve(chain, tx, ty, 1, tolerance, 0, out);
+  const maxIterations = readOptions(chain, options, 10);
+  const weight = chain.weight;
+  const tolerance = chain.tolerance;
+  chain.tx = tx;
+  chain.ty = ty;
+  chain.velocity = 1;
+  if (weight === 0) {
+    chain.weight = 1;
+    return finishSolve(chain, 0, out);
+  }
   // A pose set by hand may break the limits; every pass below assumes the start respects them.
   applyLimits(chain);
   if (weight < 1) savePose(chain);
-  const tolSq = tolerance * tolerance;
   let iterations = 0;
-  if (errorSq(chain, tx, ty) > tolSq) {
+  const n = chain.boneCount;
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const tolSq = chain.tolSq;
+  let ex = xs[n]! - tx;
+  let ey = ys[n]! - ty;
+  if (ex * ex + ey * ey > tolSq) {
     // The forward pass moves joint 0, and the root must come back to exactly where it was.
-    const rootX = chain.xs[0]!;
-    const rootY = chain.ys[0]!;
+    const rootX = xs[0]!;
+    const rootY = ys[0]!;
+    chain.rootX = rootX;
+    chain.rootY = rootY;
     const rx = tx - rootX;
     const ry = ty - rootY;
     // Within tolerance of full reach the straight chain is already an answer (and FABRIK's slowest case).
     const straight = chain.reach - tolerance;
     if (rx * rx + ry * ry >= straight * straight) {
-      pointAt(chain, tx, ty);
+      pointAt(chain);
       iterations = 1;
     } else {
       while (iterations < maxIterations) {
         iterations++;
-        forwardPass(chain, tx, ty);
-        backwardPass(chain, rootX, rootY);
-        if (errorSq(chain, tx, ty) <= tolSq) break;
+        forwardPass(chain);
+        backwardPass(chain);
+        ex = xs[n]! - tx;
+        ey = ys[n]! - ty;
+        if (ex * ex + ey * ey <= tolSq) break;
         // Swing the whole chain about the root onto the root→target line (a CCD step at joint 0, clamped to
         // bone 0's limit). What is left is a distance error, which the passes remove far faster than a
         // sideways one: on 10-bone chains from a straight pose this halves the mean iteration count.
-        turnToward(chain, 0, tx, ty, 1);
-        if (errorSq(chain, tx, ty) <= tolSq) break;
+        turnToward(chain, 0);
+        ex = xs[n]! - tx;
+        ey = ys[n]! - ty;
+        if (ex * ex + ey * ey <= tolSq) break;
       }
     }
   }
-  return finishSolve(chain, tx, ty, weight, tolerance, iterations, out);
+  return finishSolve(chain, iterations, out);
 }
 
 /**
  * Effector to root: put the effector on the target, then each joint on the line toward its old position at
  * its bone's length. With limits, bone i is held in the cone that bone i + 1's limit allows relative to it.
  */
-function forwardPass(chain: Chain, tx: number, ty: number): void {
+function forwardPass(chain: Chain): void {
   const xs = chain.xs;
   const ys = chain.ys;
   const n = chain.boneCount;
@@ -96,10 +114,10 @@ function forwardPass(chain: Chain, tx: number, ty: number): void {
   let inv = 1 / Math.sqrt(cx * cx + cy * cy);
   cx *= inv;
   cy *= inv;
-  let px = tx;
-  let py = ty;
-  xs[n] = tx;
-  ys[n] = ty;
+  let px = chain.tx;
+  let py = chain.ty;
+  xs[n] = px;
+  ys[n] = py;
   for (let i = n - 1; i >= 0; i--) {
     // f: bone i's new direction (joint i → joint i + 1), from the old joint i to the placed joint i + 1.
     let fx = px - xs[i]!;
@@ -113,9 +131,15 @@ function forwardPass(chain: Chain, tx: number, ty: number): void {
       fx = cx;
       fy = cy;
     }
-    if (i + 1 < n && chain.limited[i + 1] === 1 && clampDirection(chain, i + 1, cx, cy, fx, fy, sign)) {
-      fx = clamped.x;
-      fy = clamped.y;
+    if (i + 1 < n && chain.limited[i + 1] === 1) {
+      chain.refX = cx;
+      chain.refY = cy;
+      chain.dirX = fx;
+      chain.dirY = fy;
+      if (clampDirection(chain, i + 1, sign)) {
+        fx = chain.outX;
+        fy = chain.outY;
+      }
     }
     const l = chain.lengths[i]!;
     px -= fx * l;
@@ -131,13 +155,13 @@ function forwardPass(chain: Chain, tx: number, ty: number): void {
  * Root to effector: put the root back, then each joint on the line toward its forward-pass position, bone i
  * held inside its own limit relative to the bone before it (or to the base angle).
  */
-function backwardPass(chain: Chain, rootX: number, rootY: number): void {
+function backwardPass(chain: Chain): void {
   const xs = chain.xs;
   const ys = chain.ys;
   const n = chain.boneCount;
   const side = chain.side;
-  let px = rootX;
-  let py = rootY;
+  let px = chain.rootX;
+  let py = chain.rootY;
   xs[0] = px;
   ys[0] = py;
   let ux = chain.baseCos;
@@ -154,9 +178,15 @@ function backwardPass(chain: Chain, rootX: number, rootY: number): void {
       dx = ux;
       dy = uy;
     }
-    if (chain.limited[i] === 1 && clampDirection(chain, i, ux, uy, dx, dy, side)) {
-      dx = clamped.x;
-      dy = clamped.y;
+    if (chain.limited[i] === 1) {
+      chain.refX = ux;
+      chain.refY = uy;
+      chain.dirX = dx;
+      chain.dirY = dy;
+      if (clampDirection(chain, i, side)) {
+        dx = chain.outX;
+        dy = chain.outY;
+      }
     }
     const l = chain.lengths[i]!;
     px += dx * l;

@@ -6,9 +6,9 @@
 import type { Vec2Like } from '../math/Vec2';
 import { blendPose, savePose } from './blend';
 import type { Chain } from './Chain';
-import { type IkOptions, resolveTolerance, resolveWeight } from './IkOptions';
+import { type IkOptions, readOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
-import { clampDirection, clamped, TINY_SQ } from './limits';
+import { clampDirection, TINY_SQ } from './limits';
 import { solveFabrik } from './solveFabrik';
 
 /** Lengths at or below this count as zero (see TINY_SQ). */
@@ -55,8 +55,13 @@ export function solveTwoBone(
   }
   const xs = chain.xs;
   const ys = chain.ys;
-  const weight = resolveWeight(options?.weight);
-  const tolerance = resolveTolerance(chain, options?.tolerance);
+  let weight = 1;
+  let tolerance = chain.reach * 1e-3;
+  if (options !== undefined) {
+    readOptions(chain, options, 0);
+    weight = chain.weight;
+    tolerance = chain.tolerance;
+  }
   if (weight === 0) {
     const err = Math.sqrt((xs[2]! - tx) ** 2 + (ys[2]! - ty) ** 2);
     return writeResult(out, true, err <= tolerance, err, 0);
@@ -72,10 +77,12 @@ export function solveTwoBone(
   let ux = tx - x0;
   let uy = ty - y0;
   const d2 = ux * ux + uy * uy;
-  let d = Math.sqrt(d2);
+  const dTarget = Math.sqrt(d2);
+  let d = dTarget;
   if (d2 > TINY_SQ) {
-    ux /= d;
-    uy /= d;
+    const inv = 1 / d;
+    ux *= inv;
+    uy *= inv;
   } else {
     // Target on the root: any direction solves it; keep bone 0 where it is.
     ux = xs[1]! - x0;
@@ -101,44 +108,81 @@ export function solveTwoBone(
   // 1 + cos φ and 1 − cos φ are formed as products of differences, (d − |a−b|)(d + |a−b|)/2ab and
   // (a+b − d)(a+b + d)/2ab, so sin φ = √((1 + cos φ)(1 − cos φ)) keeps its digits near straight and folded,
   // where √(1 − cos²φ) would lose half of them.
-  const ab2 = 2 * a * b;
-  const onePlus = ((d - inner) * (d + inner)) / ab2;
-  const oneMinus = ((reach - d) * (reach + d)) / ab2;
+  const invAb2 = 1 / (2 * a * b);
+  const onePlus = (d - inner) * (d + inner) * invAb2;
+  const oneMinus = (reach - d) * (reach + d) * invAb2;
   let c1 = (onePlus - oneMinus) / 2;
   // Bone 0 turning by +σ off the line means the middle joint turns back by −σ.
   let s1 = -sigma * Math.sqrt(onePlus * oneMinus);
-  if (chain.limited[1] === 1 && clampDirection(chain, 1, 1, 0, c1, s1, side)) {
-    // This side breaks the middle joint's limit: take the other side if it fits, else the nearer bound.
-    if (!clampDirection(chain, 1, 1, 0, c1, -s1, side)) s1 = -s1;
-    else {
-      c1 = clamped.x;
-      s1 = clamped.y;
+  // Limit tests take their vectors in the chain's registers; bone 1 is tested in bone 0's frame.
+  chain.refX = 1;
+  chain.refY = 0;
+  // While no limit bites, the effector lands on the root→target line at distance d: |e| = d and the error is
+  // |dTarget − d|, which saves two square roots.
+  let exact = true;
+  if (chain.limited[1] === 1) {
+    chain.dirX = c1;
+    chain.dirY = s1;
+    if (clampDirection(chain, 1, side)) {
+      // This side breaks the middle joint's limit: take the other side if it fits, else the nearer bound.
+      const nearC = chain.outX;
+      const nearS = chain.outY;
+      chain.dirY = -s1;
+      if (!clampDirection(chain, 1, side)) s1 = -s1;
+      else {
+        c1 = nearC;
+        s1 = nearS;
+        exact = false;
+      }
     }
   }
   // The effector in bone 0's frame is e = (a + b·cos φ, b·sin φ); bone 0 points along u turned back by e's
   // angle: d = u·ê + u⊥·(−ê_y) with ê = e/|e|. Without limits |e| = d; dividing by |e| keeps d a unit vector.
   const ex = a + b * c1;
   let ey = b * s1;
-  let el = Math.sqrt(ex * ex + ey * ey);
+  const el = exact ? d : Math.sqrt(ex * ex + ey * ey);
   // |e| ≥ |a − b| > 0 unless the bones are equal and fully folded (then e ≈ 0 and bone 0 keeps u).
   let dx = ux;
   let dy = uy;
   if (el > TINY) {
-    dx = (ux * ex + uy * ey) / el;
-    dy = (uy * ex - ux * ey) / el;
+    const invEl = 1 / el;
+    dx = (ux * ex + uy * ey) * invEl;
+    dy = (uy * ex - ux * ey) * invEl;
   }
   let bx = dx * c1 - dy * s1;
   let by = dy * c1 + dx * s1;
-  if (chain.limited[0] === 1 && clampDirection(chain, 0, chain.baseCos, chain.baseSin, dx, dy, side)) {
+  let held = false;
+  if (chain.limited[0] === 1) {
+    chain.refX = chain.baseCos;
+    chain.refY = chain.baseSin;
+    chain.dirX = dx;
+    chain.dirY = dy;
+    held = clampDirection(chain, 0, side);
+  }
+  if (held) {
     // Bone 0's limit rules this side out. The mirror-image bend reaches the same point: take it if both
     // joints allow it.
+    const heldX = chain.outX;
+    const heldY = chain.outY;
     let solvedOther = false;
-    if (s1 !== 0 && (chain.limited[1] === 0 || !clampDirection(chain, 1, 1, 0, c1, -s1, side))) {
+    let kneeFits = chain.limited[1] === 0;
+    if (!kneeFits) {
+      chain.refX = 1;
+      chain.refY = 0;
+      chain.dirX = c1;
+      chain.dirY = -s1;
+      kneeFits = !clampDirection(chain, 1, side);
+    }
+    if (s1 !== 0 && kneeFits) {
+      // Same |e|: only its y changes sign.
       ey = -ey;
-      el = Math.sqrt(ex * ex + ey * ey);
       const ox = el > TINY ? (ux * ex + uy * ey) / el : ux;
       const oy = el > TINY ? (uy * ex - ux * ey) / el : uy;
-      if (!clampDirection(chain, 0, chain.baseCos, chain.baseSin, ox, oy, side)) {
+      chain.refX = chain.baseCos;
+      chain.refY = chain.baseSin;
+      chain.dirX = ox;
+      chain.dirY = oy;
+      if (!clampDirection(chain, 0, side)) {
         dx = ox;
         dy = oy;
         s1 = -s1;
@@ -148,10 +192,10 @@ export function solveTwoBone(
       }
     }
     if (!solvedOther) {
+      exact = false;
       // Bone 0 is held by its limit: bone 1 aims straight at the target from where the middle joint now is.
-      clampDirection(chain, 0, chain.baseCos, chain.baseSin, dx, dy, side);
-      dx = clamped.x;
-      dy = clamped.y;
+      dx = heldX;
+      dy = heldY;
       bx = tx - (x0 + a * dx);
       by = ty - (y0 + a * dy);
       const bl = Math.sqrt(bx * bx + by * by);
@@ -162,9 +206,15 @@ export function solveTwoBone(
         bx = dx;
         by = dy;
       }
-      if (chain.limited[1] === 1 && clampDirection(chain, 1, dx, dy, bx, by, side)) {
-        bx = clamped.x;
-        by = clamped.y;
+      if (chain.limited[1] === 1) {
+        chain.refX = dx;
+        chain.refY = dy;
+        chain.dirX = bx;
+        chain.dirY = by;
+        if (clampDirection(chain, 1, side)) {
+          bx = chain.outX;
+          by = chain.outY;
+        }
       }
     }
   }
@@ -174,9 +224,19 @@ export function solveTwoBone(
   ys[1] = y1;
   xs[2] = x1 + b * bx;
   ys[2] = y1 + b * by;
-  if (weight < 1) blendPose(chain, weight);
-  const ex2 = xs[2]! - tx;
-  const ey2 = ys[2]! - ty;
-  const err = Math.sqrt(ex2 * ex2 + ey2 * ey2);
-  return writeResult(out, true, err <= tolerance, err, 1);
+  let err = dTarget > d ? dTarget - d : d - dTarget;
+  if (weight < 1) {
+    blendPose(chain);
+    exact = false;
+  }
+  if (!exact) {
+    const ex2 = xs[2]! - tx;
+    const ey2 = ys[2]! - ty;
+    err = Math.sqrt(ex2 * ex2 + ey2 * ey2);
+  }
+  out.solved = true;
+  out.reached = err <= tolerance;
+  out.error = err;
+  out.iterations = 1;
+  return out;
 }
