@@ -2,6 +2,9 @@
  * Ready-made target selectors. Each factory runs once at set-up and returns one function; the function writes
  * `target.nextTarget` (and `target.normal`) and allocates nothing. Directions: `down` is the gravity direction
  * of your world, (0, −1) for y up (the default) or (0, 1) for a y-down screen.
+ *
+ * Optional numbers are kept as −1 when unset and read as `x + 0` in branches: V8 types a captured variable
+ * loosely, and a branch yielding it unconverted would box the result on every call.
  */
 import type { RandomFn } from '../math/random';
 import type { Vec2Like } from '../math/Vec2';
@@ -74,8 +77,8 @@ export function groundRaySelector<H>(def: GroundRayDef<H>): TargetSelector {
   const spread = nonNegative(where, 'spread', def.spread, 0.25);
   const minSpeed = nonNegative(where, 'minSpeed', def.minSpeed, 0.05);
   const above = nonNegative(where, 'above', def.above, 0.5);
-  const length = def.length === undefined ? undefined : nonNegative(where, 'length', def.length, 0);
-  const maxReach = def.maxReach === undefined ? undefined : nonNegative(where, 'maxReach', def.maxReach, 0);
+  const length = def.length === undefined ? -1 : nonNegative(where, 'length', def.length, 0);
+  const maxReach = def.maxReach === undefined ? -1 : nonNegative(where, 'maxReach', def.maxReach, 0);
   // Forward axis: down turned a quarter counter-clockwise, (1, 0) for down = (0, −1).
   const fx = -down.y;
   const fy = down.x;
@@ -88,11 +91,11 @@ export function groundRaySelector<H>(def: GroundRayDef<H>): TargetSelector {
     const ahead = along > minSpeed ? stride + jitter : along < -minSpeed ? -stride - jitter : 0;
     origin.x = anchor.x + fx * ahead - down.x * above;
     origin.y = anchor.y + fy * ahead - down.y * above;
-    const len = above + (length ?? (t.chain ? 1.25 * t.chain.reach : 2));
+    const len = above + (length >= 0 ? length + 0 : t.chain ? 1.25 * t.chain.reach : 2);
     end.x = origin.x + down.x * len;
     end.y = origin.y + down.y * len;
     if (!physics.rayCast(origin, end, hit, filter)) return false;
-    const limit = maxReach ?? (t.chain ? t.chain.reach : Number.POSITIVE_INFINITY);
+    const limit = maxReach >= 0 ? maxReach + 0 : t.chain ? t.chain.reach : Number.POSITIVE_INFINITY;
     if (Math.sqrt((hit.point.x - anchor.x) ** 2 + (hit.point.y - anchor.y) ** 2) > limit) return false;
     t.nextTarget.x = hit.point.x;
     t.nextTarget.y = hit.point.y;
@@ -154,11 +157,11 @@ export function scoredSearchSelector<H>(def: ScoredSearchDef<H>): TargetSelector
   const wallBonus = nonNegative(where, 'wallBonus', def.wallBonus, 0.2);
   const widen = nonNegative(where, 'widen', def.widen, 1.5);
   const maxScale = nonNegative(where, 'maxScale', def.maxScale, 4);
-  const maxReach = def.maxReach === undefined ? undefined : nonNegative(where, 'maxReach', def.maxReach, 0);
+  const maxReach = def.maxReach === undefined ? -1 : nonNegative(where, 'maxReach', def.maxReach, 0);
   const hit = createRayHit();
   return (t) => {
     t.anchorPosition(anchor);
-    const reach = maxReach ?? (t.chain ? t.chain.reach : 2 * radius);
+    const reach = maxReach >= 0 ? maxReach + 0 : t.chain ? t.chain.reach : 2 * radius;
     const v = t.body.velocity;
     const idealX = anchor.x + ix + v.x * lead;
     const idealY = anchor.y + iy + v.y * lead;
@@ -241,14 +244,14 @@ export function nearestSurfaceSelector<H>(def: NearestSurfaceDef<H>): TargetSele
   if (!physics || typeof physics.rayCast !== 'function')
     throw new Error(`${where}: 'physics' must be a PhysicsAdapter`);
   if (typeof random !== 'function') throw new Error(`${where}: 'random' must be a function () => [0, 1)`);
-  const radius = def.radius === undefined ? undefined : nonNegative(where, 'radius', def.radius, 1);
+  const radius = def.radius === undefined ? -1 : nonNegative(where, 'radius', def.radius, 1);
   const rays = def.rays ?? 12;
   if (!Number.isInteger(rays) || rays < 1)
     throw new Error(`${where}: 'rays' must be an integer ≥ 1, got ${rays}`);
   const hit = createRayHit();
   return (t) => {
     t.anchorPosition(anchor);
-    const r = radius ?? (t.chain ? t.chain.reach : 1);
+    const r = radius >= 0 ? radius + 0 : t.chain ? t.chain.reach : 1;
     const phase = random() * ((2 * Math.PI) / rays);
     let best = Number.POSITIVE_INFINITY;
     for (let k = 0; k < rays; k++) {

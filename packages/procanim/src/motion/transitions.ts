@@ -66,8 +66,8 @@ export function stepArc(def: StepArcDef = {}): Transition {
     const u = t.stepTime >= duration ? 1 : t.stepTime / duration;
     // Smoothstep along the ground; 4u(1 − u) is the unit parabola, 1 at mid-step and 0 at both ends.
     const s = u * u * (3 - 2 * u);
-    let h = t.stepLength * height;
-    h = h < minHeight ? minHeight : Math.min(h, maxHeight);
+    // Math.min/max, not a ternary: a branch yielding the captured number would make V8 box the height.
+    const h = Math.min(Math.max(t.stepLength * height, minHeight), maxHeight);
     const lift = h * 4 * u * (1 - u);
     const from = t.stepFrom;
     st.x = from.x + (to.x - from.x) * s + ux * lift;
