@@ -2,6 +2,8 @@
  * A* over a {@link Grid} on typed arrays: a binary heap indexed by cell, and generation stamps so that nothing is
  * cleared or cloned between searches. One search can be spread over frames with a node budget and cancelled.
  */
+
+import { CellHeap } from './CellHeap';
 import type { Grid } from './Grid';
 import type { GridPath } from './GridPath';
 import { jumpDiagonal, jumpStraight } from './jumpPoint';
@@ -66,12 +68,7 @@ export class PathSearch {
   private readonly f: Float64Array;
   private readonly parent: Int32Array;
   private readonly stamp: Uint32Array;
-  private readonly heap: Int32Array;
-  /** f and g of each heap entry, beside it: comparisons read the heap's own memory, not scattered cells. */
-  private readonly heapF: Float64Array;
-  private readonly heapG: Float64Array;
-  private readonly heapPos: Int32Array;
-  private heapSize = 0;
+  private readonly open: CellHeap;
   private gen = 0;
   private startCell = -1;
   private goalCell = -1;
@@ -90,10 +87,7 @@ export class PathSearch {
     this.f = new Float64Array(n);
     this.parent = new Int32Array(n);
     this.stamp = new Uint32Array(n);
-    this.heap = new Int32Array(n);
-    this.heapF = new Float64Array(n);
-    this.heapG = new Float64Array(n);
-    this.heapPos = new Int32Array(n);
+    this.open = new CellHeap(n);
   }
 
   /**
@@ -117,7 +111,7 @@ export class PathSearch {
     this.smooth = options.smooth === true;
     this.jump = options.jump !== false && this.eight && this.grid.costlyCells === 0;
     this.expanded = 0;
-    this.heapSize = 0;
+    this.open.size = 0;
     const grid = this.grid;
     this.version = grid.version;
     const sc = grid.componentOf(sx, sy);
@@ -137,7 +131,7 @@ export class PathSearch {
   /** Stops the current search; `step` then does nothing until the next `start`. */
   cancel(): void {
     if (this.status === SearchStatus.Running) this.status = SearchStatus.Cancelled;
-    this.heapSize = 0;
+    this.open.size = 0;
   }
 
   /**
@@ -159,9 +153,9 @@ export class PathSearch {
     const goal = this.goalCell;
     const eight = this.eight;
     let left = budget;
-    while (this.heapSize > 0) {
+    while (this.open.size > 0) {
       if (left <= 0) return SearchStatus.Running;
-      const cur = this.pop();
+      const cur = this.open.pop();
       stamp[cur] = closed;
       if (cur === goal) {
         this.status = SearchStatus.Found;
@@ -214,18 +208,16 @@ export class PathSearch {
     }
     out.reserve(n);
     const cells = out.cells;
-    let i = n;
-    const put = (c: number) => {
-      cells[--i] = (((c / stride) | 0) - 1) * width + (c % stride) - 1;
-    };
-    put(this.goalCell);
+    let i = n - 1;
+    // padded index → public index: (row − 1) × width + (column − 1)
+    cells[i] = (((this.goalCell / stride) | 0) - 1) * width + (this.goalCell % stride) - 1;
     for (let c = this.goalCell; c !== this.startCell; ) {
       const p = parent[c]!;
       const sy = Math.sign(((p / stride) | 0) - ((c / stride) | 0));
       const sx = Math.sign((p % stride) - (c % stride));
       const step = sx + sy * stride;
       for (let k = c + step; ; k += step) {
-        put(k);
+        cells[--i] = (((k / stride) | 0) - 1) * width + (k % stride) - 1;
         if (k === p) break;
       }
       c = p;
@@ -254,9 +246,9 @@ export class PathSearch {
     const closed = this.gen + 1;
     const goal = this.goalCell;
     let left = budget;
-    while (this.heapSize > 0) {
+    while (this.open.size > 0) {
       if (left <= 0) return SearchStatus.Running;
-      const cur = this.pop();
+      const cur = this.open.pop();
       stamp[cur] = closed;
       if (cur === goal) {
         this.status = SearchStatus.Found;
@@ -338,8 +330,8 @@ export class PathSearch {
     this.g[s] = 0;
     this.f[s] = this.h(s);
     this.parent[s] = s;
-    this.heapSize = 0;
-    this.push(s);
+    this.open.size = 0;
+    this.open.push(s, this.f[s]!, 0);
     this.status = SearchStatus.Running;
   }
 
@@ -370,82 +362,14 @@ export class PathSearch {
       this.g[c] = ng;
       this.f[c] = f;
       this.parent[c] = from;
-      this.up(this.heapPos[c]!, c, f, ng);
+      this.open.decrease(c, f, ng);
     } else if (st !== gen + 1) {
       const f = ng + this.h(c);
       this.stamp[c] = gen;
       this.g[c] = ng;
       this.f[c] = f;
       this.parent[c] = from;
-      this.up(this.heapSize++, c, f, ng);
+      this.open.push(c, f, ng);
     }
-  }
-
-  private push(c: number): void {
-    this.up(this.heapSize++, c, this.f[c]!, this.g[c]!);
-  }
-
-  private pop(): number {
-    const heap = this.heap;
-    const top = heap[0]!;
-    const last = --this.heapSize;
-    if (last > 0) this.down(heap[last]!, this.heapF[last]!, this.heapG[last]!);
-    return top;
-  }
-
-  /**
-   * Moves entry (c, f, g) up from slot i. Heap order: lower f first; on equal f the deeper node (larger g)
-   * first, which ends searches sooner.
-   */
-  private up(i: number, c: number, f: number, g: number): void {
-    const { heap, heapF, heapG, heapPos } = this;
-    while (i > 0) {
-      const p = (i - 1) >> 1;
-      const pf = heapF[p]!;
-      if (pf < f || (pf === f && heapG[p]! >= g)) break;
-      const pc = heap[p]!;
-      heap[i] = pc;
-      heapF[i] = pf;
-      heapG[i] = heapG[p]!;
-      heapPos[pc] = i;
-      i = p;
-    }
-    heap[i] = c;
-    heapF[i] = f;
-    heapG[i] = g;
-    heapPos[c] = i;
-  }
-
-  /** Sifts entry (c, f, g) down from the root. */
-  private down(c: number, f: number, g: number): void {
-    const { heap, heapF, heapG, heapPos } = this;
-    const size = this.heapSize;
-    let i = 0;
-    for (;;) {
-      let k = 2 * i + 1;
-      if (k >= size) break;
-      let kf = heapF[k]!;
-      let kg = heapG[k]!;
-      if (k + 1 < size) {
-        const rf = heapF[k + 1]!;
-        const rg = heapG[k + 1]!;
-        if (rf < kf || (rf === kf && rg > kg)) {
-          k++;
-          kf = rf;
-          kg = rg;
-        }
-      }
-      if (f < kf || (f === kf && g >= kg)) break;
-      const kc = heap[k]!;
-      heap[i] = kc;
-      heapF[i] = kf;
-      heapG[i] = kg;
-      heapPos[kc] = i;
-      i = k;
-    }
-    heap[i] = c;
-    heapF[i] = f;
-    heapG[i] = g;
-    heapPos[c] = i;
   }
 }

@@ -15,29 +15,34 @@ export function smoothPath(grid: Grid, path: GridPath): GridPath {
   const n = path.length;
   const { width, cellSize, originX, originY } = grid;
   const half = cellSize * 0.5;
-  const cx = (c: number) => originX + (c % width) * cellSize + half;
-  const cy = (c: number) => originY + ((c / width) | 0) * cellSize + half;
   const out = path.waypoints;
-  let count = 0;
   if (n === 0) {
     path.waypointCount = 0;
     return path;
   }
+  // world centre of cell c: origin + (column or row) × cellSize + half
   let anchor = path.cells[0]!;
-  out[count++] = cx(anchor);
-  out[count++] = cy(anchor);
+  let ax = originX + (anchor % width) * cellSize + half;
+  let ay = originY + ((anchor / width) | 0) * cellSize + half;
+  let count = 0;
+  out[count++] = ax;
+  out[count++] = ay;
   for (let i = 2; i < n; i++) {
     const c = path.cells[i]!;
-    if (!hasLineOfSight(grid, cx(anchor), cy(anchor), cx(c), cy(c))) {
+    const x = originX + (c % width) * cellSize + half;
+    const y = originY + ((c / width) | 0) * cellSize + half;
+    if (!hasLineOfSight(grid, ax, ay, x, y)) {
       anchor = path.cells[i - 1]!;
-      out[count++] = cx(anchor);
-      out[count++] = cy(anchor);
+      ax = originX + (anchor % width) * cellSize + half;
+      ay = originY + ((anchor / width) | 0) * cellSize + half;
+      out[count++] = ax;
+      out[count++] = ay;
     }
   }
   if (n > 1) {
     const last = path.cells[n - 1]!;
-    out[count++] = cx(last);
-    out[count++] = cy(last);
+    out[count++] = originX + (last % width) * cellSize + half;
+    out[count++] = originY + ((last / width) | 0) * cellSize + half;
   }
   path.waypointCount = count / 2;
   return path;

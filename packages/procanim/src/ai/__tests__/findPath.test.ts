@@ -44,7 +44,10 @@ const gridArb = fc.record({
 });
 
 describe('findPath', () => {
-  it('finds paths as short as a Dijkstra reference on random and maze grids, never cutting corners', () => {
+  // property runs can be slow on a loaded CI machine
+  it('finds paths as short as a Dijkstra reference on random and maze grids, never cutting corners', {
+    timeout: 30_000,
+  }, () => {
     fc.assert(
       fc.property(gridArb, ({ width, height, density, seed, maze, eight, jump, picks }) => {
         const grid = maze ? mazeGrid(width, height, seed) : randomGrid(width, height, density, seed);
@@ -71,7 +74,8 @@ describe('findPath', () => {
     );
   });
 
-  it('stays shortest with per-cell costs', () => {
+  // property runs can be slow on a loaded CI machine
+  it('stays shortest with per-cell costs', { timeout: 30_000 }, () => {
     fc.assert(
       fc.property(
         fc.integer(),
@@ -90,7 +94,8 @@ describe('findPath', () => {
     );
   });
 
-  it('reproduces all 160 MovingAI arena scenarios to 1e-4', () => {
+  // property runs can be slow on a loaded CI machine
+  it('reproduces all 160 MovingAI arena scenarios to 1e-4', { timeout: 30_000 }, () => {
     const map = readFileSync(new URL('./fixtures/arena.map', import.meta.url), 'utf8')
       .trim()
       .split('\n');

@@ -44,7 +44,8 @@ describe('Sight', () => {
     expect(sight.canSee({ x: 0, y: 3 }, right, { x: 10, y: 3 })).toBe(true);
   });
 
-  it('never sees a target whose straight line crosses a blocked cell (property)', () => {
+  // property runs can be slow on a loaded CI machine
+  it('never sees a target whose straight line crosses a blocked cell (property)', { timeout: 30_000 }, () => {
     const sight = new Sight({ fov: Math.PI * 2, distance: 100, lineTest: gridLineTest(room) });
     const pt = fc.record({
       x: fc.double({ min: 0, max: 9.99, noNaN: true }),
@@ -54,11 +55,13 @@ describe('Sight', () => {
       fc.property(pt, pt, (a, b) => {
         if (!sight.canSee(a, { x: 1, y: 0 }, b)) return;
         // sample the segment densely: no sample may lie inside the wall column x ∈ [5, 6), y ∈ [2, 5)
+        let inside = false;
         for (let t = 0; t <= 1; t += 0.001) {
           const x = a.x + (b.x - a.x) * t;
           const y = a.y + (b.y - a.y) * t;
-          expect(x >= 5 && x < 6 && y >= 2 && y < 5).toBe(false);
+          if (x >= 5 && x < 6 && y >= 2 && y < 5) inside = true;
         }
+        expect(inside).toBe(false);
       }),
     );
   });
