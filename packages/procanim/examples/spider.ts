@@ -8,6 +8,7 @@ import {
   groundRaySelector,
   MotionDirector,
   mulberry32,
+  type PlantedEvent,
   solveTwoBone,
   stepArc,
 } from '../src/index';
@@ -24,7 +25,13 @@ export function unevenGround(): World {
   return world;
 }
 
-export function createSpider(world: World, x: number, seed = 1) {
+/** A spider at `x` walking right at 1.2 m/s; `onFootstep` hears every planted foot. */
+export function createSpider(
+  world: World,
+  x: number,
+  seed = 1,
+  onFootstep: (e: PlantedEvent) => void = () => {},
+) {
   const physics = new PlanckAdapter(world);
   const body = { position: { x, y: 0.7 }, velocity: { x: 1.2, y: 0 } };
   const hips = [-0.5, -0.3, -0.1, 0.1, 0.3, 0.5];
@@ -44,8 +51,7 @@ export function createSpider(world: World, x: number, seed = 1) {
     rate: 0.1,
   });
   spider.alternate([0, 2, 4], [1, 3, 5]); // a tripod gait: three legs stay down
-  let footsteps = 0;
-  spider.onPlanted.add(() => footsteps++); // a game would play a sound at (e.x, e.y), louder with e.speed
+  spider.onPlanted.add(onFootstep); // a game plays a sound at (e.x, e.y), louder with e.speed
 
   const below = { x: 0, y: 0 };
   const hit = createRayHit();
@@ -58,5 +64,5 @@ export function createSpider(world: World, x: number, seed = 1) {
       body.position.y += (hit.point.y + 0.6 - body.position.y) * 0.2;
     spider.animate(dt);
   }
-  return { body, spider, physics, update, footsteps: () => footsteps };
+  return { body, spider, update };
 }

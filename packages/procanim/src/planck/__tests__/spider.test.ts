@@ -1,10 +1,13 @@
 import { describe, expect, it } from 'vitest';
 import { createSpider, unevenGround } from '../../../examples/spider';
+import { PlanckAdapter } from '../PlanckAdapter';
 
 describe('README example: the six-legged spider', () => {
   it('walks 6 m over uneven ground in 5 s on a tripod gait, planted feet on the ground', () => {
     const world = unevenGround();
-    const { body, spider, physics, update, footsteps } = createSpider(world, 0, 7);
+    let footsteps = 0;
+    const { body, spider, update } = createSpider(world, 0, 7, () => footsteps++);
+    const physics = new PlanckAdapter(world);
     const foot = { x: 0, y: 0 };
     let offGround = 0;
     let mostInAir = 0;
@@ -22,6 +25,6 @@ describe('README example: the six-legged spider', () => {
     expect(offGround).toBe(0);
     expect(mostInAir).toBeLessThanOrEqual(3);
     // 6 m in steps of about 0.4 m: some fourteen steps per leg.
-    expect(footsteps()).toBeGreaterThan(60);
+    expect(footsteps).toBeGreaterThan(60);
   });
 });
