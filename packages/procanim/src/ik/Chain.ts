@@ -75,6 +75,10 @@ export class Chain {
   /** @internal */
   readonly prevYs: Float64Array;
 
+  /** @internal CCD solves since lengths were last re-placed exactly (0..15). */
+  ccdSolves = 0;
+  /** @internal 1 / (2·l₀·l₁), for the two-bone law of cosines. */
+  readonly invTwoAb: number;
   /** @internal The base angle itself (read by solvers without the getter). */
   base = 0;
 
@@ -134,6 +138,7 @@ export class Chain {
       reach += l;
     }
     this.reach = reach;
+    this.invTwoAb = n >= 2 ? 1 / (2 * this.lengths[0]! * this.lengths[1]!) : 0;
     const base = def.baseAngle ?? 0;
     if (!Number.isFinite(base))
       throw new Error(`ChainDef.baseAngle must be a finite number, got ${show(base)}`);

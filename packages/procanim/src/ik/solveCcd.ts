@@ -46,7 +46,12 @@ export function solveCcd(
   if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
     return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
   }
-  const maxIterations = readOptions(chain, options, 10);
+  let maxIterations = 10;
+  if (options === undefined) {
+    chain.weight = 1;
+    chain.tolerance = chain.reach * 1e-3;
+    chain.tolSq = chain.tolerance * chain.tolerance;
+  } else maxIterations = readOptions(chain, options, 10);
   const weight = chain.weight;
   const tolerance = chain.tolerance;
   let velocity = options?.velocity ?? 1;
@@ -59,7 +64,7 @@ export function solveCcd(
     chain.weight = 1;
     return finishSolve(chain, 0, out);
   }
-  applyLimits(chain);
+  if (chain.hasLimits) applyLimits(chain);
   if (weight < 1) savePose(chain);
   let iterations = 0;
   const n = chain.boneCount;
@@ -77,7 +82,10 @@ export function solveCcd(
         iterations++;
         if (sweep(chain)) break;
       }
-      restoreLengths(chain);
+      // Rotations by unit complex numbers change lengths by an ulp or so; re-placing the joints at their exact
+      // lengths every 16th solve keeps that from ever adding up, for a fraction of the cost.
+      chain.ccdSolves = (chain.ccdSolves + 1) & 15;
+      if (chain.ccdSolves === 0) restoreLengths(chain);
     }
   }
   return finishSolve(chain, iterations, out);

@@ -44,7 +44,12 @@ export function solveFabrik(
   if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
     return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
   }
-  const maxIterations = readOptions(chain, options, 10);
+  let maxIterations = 10;
+  if (options === undefined) {
+    chain.weight = 1;
+    chain.tolerance = chain.reach * 1e-3;
+    chain.tolSq = chain.tolerance * chain.tolerance;
+  } else maxIterations = readOptions(chain, options, 10);
   const weight = chain.weight;
   const tolerance = chain.tolerance;
   chain.tx = tx;
@@ -55,7 +60,7 @@ export function solveFabrik(
     return finishSolve(chain, 0, out);
   }
   // A pose set by hand may break the limits; every pass below assumes the start respects them.
-  applyLimits(chain);
+  if (chain.hasLimits) applyLimits(chain);
   if (weight < 1) savePose(chain);
   let iterations = 0;
   const n = chain.boneCount;

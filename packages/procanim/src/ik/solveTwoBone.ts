@@ -79,10 +79,11 @@ export function solveTwoBone(
   const d2 = ux * ux + uy * uy;
   const dTarget = Math.sqrt(d2);
   let d = dTarget;
+  let invD = 0;
   if (d2 > TINY_SQ) {
-    const inv = 1 / d;
-    ux *= inv;
-    uy *= inv;
+    invD = 1 / d;
+    ux *= invD;
+    uy *= invD;
   } else {
     // Target on the root: any direction solves it; keep bone 0 where it is.
     ux = xs[1]! - x0;
@@ -108,7 +109,7 @@ export function solveTwoBone(
   // 1 + cos φ and 1 − cos φ are formed as products of differences, (d − |a−b|)(d + |a−b|)/2ab and
   // (a+b − d)(a+b + d)/2ab, so sin φ = √((1 + cos φ)(1 − cos φ)) keeps its digits near straight and folded,
   // where √(1 − cos²φ) would lose half of them.
-  const invAb2 = 1 / (2 * a * b);
+  const invAb2 = chain.invTwoAb;
   const onePlus = (d - inner) * (d + inner) * invAb2;
   const oneMinus = (reach - d) * (reach + d) * invAb2;
   let c1 = (onePlus - oneMinus) / 2;
@@ -145,7 +146,8 @@ export function solveTwoBone(
   let dx = ux;
   let dy = uy;
   if (el > TINY) {
-    const invEl = 1 / el;
+    // While exact, el is d itself: reuse 1/d when d was not moved by softness or the reach clamps.
+    const invEl = exact && d === dTarget && invD > 0 ? invD : 1 / el;
     dx = (ux * ex + uy * ey) * invEl;
     dy = (uy * ex - ux * ey) * invEl;
   }
