@@ -42,16 +42,10 @@ export {
 // motion
 export { aimAngle, aimChain } from './motion/aim';
 export { allOf, anyOf, bodyMoved, distanceExceeds, timeSinceStep } from './motion/conditions';
+export type { FallbackEvent, LiftedEvent, PlantedEvent, StateChangedEvent } from './motion/events';
 export { findSolverTargets, type LabelledNode } from './motion/findSolverTargets';
 export { type Listener, Listeners } from './motion/Listeners';
-export {
-  type FallbackEvent,
-  type LiftedEvent,
-  MotionDirector,
-  type MotionDirectorDef,
-  type PlantedEvent,
-  type StateChangedEvent,
-} from './motion/MotionDirector';
+export { MotionDirector, type MotionDirectorDef } from './motion/MotionDirector';
 export {
   Rule,
   type RuleDef,

@@ -2,8 +2,8 @@
  * The motion director: the limbs of one group, a rule per state, fallbacks, gait coordination and events.
  * `animate(dt)` runs every limb's cycle (select at most once per rate, decide, move), then its IK solve.
  */
-import type { Chain } from '../ik/Chain';
-import { copy, isFiniteVec, type Vec2Like } from '../math/Vec2';
+import { copy, isFiniteVec } from '../math/Vec2';
+import type { FallbackEvent, LiftedEvent, PlantedEvent, StateChangedEvent } from './events';
 import { Gait } from './Gait';
 import { Listeners } from './Listeners';
 import { Rule, type RuleDef } from './Rule';
@@ -23,34 +23,9 @@ export interface MotionDirectorDef {
   maxDt?: number;
 }
 
-/** A limb planted (a footstep): `x`, `y` where, `speed` of the limb just before it landed (units/s). */
-export interface PlantedEvent {
-  target: Target;
-  x: number;
-  y: number;
-  speed: number;
-  /** Length of the step that ended. */
-  stepLength: number;
-}
-/** A limb lifted (a step began). */
-export interface LiftedEvent {
-  target: Target;
-}
-export interface StateChangedEvent {
-  from: string;
-  to: string;
-}
-/** A limb's selector failed under `from` and the limb is now driven by the rule of state `to`. */
-export interface FallbackEvent {
-  target: Target;
-  from: string;
-  to: string;
-}
-
 const DEFAULT = 'default';
 // Golden-ratio offsets spread the limbs' selections over the rate so they do not all cast on one frame.
 const PHI = 0.6180339887498949;
-const anchorScratch: Vec2Like = { x: 0, y: 0 };
 
 /**
  * @example
@@ -246,8 +221,7 @@ export class MotionDirector {
     }
     const chain = t.chain;
     if (chain) {
-      t.anchorPosition(anchorScratch);
-      moveRoot(chain, anchorScratch);
+      t.moveChainRoot();
       t.solve!(chain, t.goal, t.solveOptions);
     }
   }
@@ -348,22 +322,6 @@ export class MotionDirector {
         throw new Error(`MotionDirector.${method}: no limb ${show(l)} (there are ${this.targets.length})`);
       return l;
     });
-  }
-}
-
-/** `chain.setRoot(p.x, p.y)` without passing doubles through a call (see `plant` check above). */
-function moveRoot(chain: Chain, p: Vec2Like): void {
-  const x = p.x;
-  const y = p.y;
-  if (!Number.isFinite(x) || !Number.isFinite(y)) return;
-  const xs = chain.xs;
-  const ys = chain.ys;
-  const dx = x - xs[0]!;
-  const dy = y - ys[0]!;
-  if (dx === 0 && dy === 0) return;
-  for (let i = 0; i <= chain.boneCount; i++) {
-    xs[i]! += dx;
-    ys[i]! += dy;
   }
 }
 

@@ -190,6 +190,29 @@ export class Target {
     this.blendDuration = 0;
   }
 
+  /**
+   * Moves the chain rigidly so its root sits on the attachment (what `chain.setRoot` does, without passing
+   * doubles through a call V8 may not inline, which would box them). Non-finite attachments are ignored.
+   * @internal
+   */
+  moveChainRoot(): void {
+    const chain = this.chain;
+    if (!chain) return;
+    const p = this.anchor ?? this.body.position;
+    const x = this.anchor ? p.x : p.x + this.offset.x;
+    const y = this.anchor ? p.y : p.y + this.offset.y;
+    if (!Number.isFinite(x) || !Number.isFinite(y)) return;
+    const xs = chain.xs;
+    const ys = chain.ys;
+    const dx = x - xs[0]!;
+    const dy = y - ys[0]!;
+    if (dx === 0 && dy === 0) return;
+    for (let i = 0; i <= chain.boneCount; i++) {
+      xs[i]! += dx;
+      ys[i]! += dy;
+    }
+  }
+
   /** The limb's attachment in the world: the anchor, else body position + offset. Writes `out`. */
   anchorPosition(out: Vec2Like): Vec2Like {
     if (this.anchor) {
