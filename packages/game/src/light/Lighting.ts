@@ -28,7 +28,7 @@ export interface LightingOptions {
   halfWidth?: number;
   /** Reach of the beam. [default: 12] */
   range?: number;
-  /** Radius of the glow around the player. [default: 2.4] */
+  /** Radius of the glow around the player. [default: 2.2] */
   playerGlowRadius?: number;
   /** Radius of an exit's glow. [default: 3.5] */
   exitGlowRadius?: number;
@@ -101,7 +101,7 @@ export class Lighting {
   constructor(options: LightingOptions) {
     const halfWidth = options.halfWidth ?? 0.7;
     this.range = options.range ?? 12;
-    this.playerGlowRadius = options.playerGlowRadius ?? 2.4;
+    this.playerGlowRadius = options.playerGlowRadius ?? 2.2;
     this.exitGlowRadius = options.exitGlowRadius ?? 3.5;
     this.resolution = options.resolution ?? 0.5;
     if (!(halfWidth > 0 && halfWidth < Math.PI / 2)) {
@@ -124,7 +124,7 @@ export class Lighting {
     this.beamTexture = createBeamTexture(BEAM_TEXTURE_SIZE, halfWidth);
     this.glowTexture = createGlowTexture(128);
     this.beam.blendMode = 'add';
-    this.playerGlow = this.glow(0xc8b8a0, this.playerGlowRadius);
+    this.playerGlow = this.glow(0x8c8272, this.playerGlowRadius);
     for (const exit of options.exits ?? []) {
       const g = this.glow(0x1f9a4c, this.exitGlowRadius);
       g.position.set(exit.x, exit.y);

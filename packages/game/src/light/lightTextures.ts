@@ -6,7 +6,7 @@ import { Texture } from 'pixi.js';
 import { beamIntensity } from './beamProfile';
 
 /** Warm yellow-white of the beam's core, 0–255 per channel. */
-const BEAM_RGB = [255, 228, 178] as const;
+const BEAM_RGB = [255, 222, 164] as const;
 
 function paint(
   size: number,
