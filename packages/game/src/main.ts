@@ -3,11 +3,16 @@
  * (WebGL by default), loads the level and runs the frame loop. Any failure ends on the error screen with a
  * message naming what is wrong, never a blank page.
  */
+
 import { Application } from 'pixi.js';
+import type { Fixture } from 'planck';
+import { PlanckAdapter } from 'procanim/planck';
 import { Game } from './Game';
 import { levelPath, loadLevel } from './level/loadLevel';
 import { Input } from './loop/Input';
 import { createRandom, parseSeed } from './loop/seed';
+import type { PlayerRig } from './player/rig/PlayerRig';
+import { RigFigure } from './player/rig/RigFigure';
 import { type GameTestApi, publishTestApi } from './testApi';
 import { Screens } from './ui/Screens';
 
@@ -36,6 +41,7 @@ async function main(api: GameTestApi, screens: Screens, setGame: (g: Game) => vo
     pointerTarget: app.canvas,
     getGamepads: () => (navigator.getGamepads ? navigator.getGamepads() : []),
   });
+  let rig: PlayerRig<Fixture> | undefined;
   const game = new Game({
     app,
     level,
@@ -43,7 +49,19 @@ async function main(api: GameTestApi, screens: Screens, setGame: (g: Game) => vo
     screens,
     random: createRandom(params),
     now: () => performance.now(),
+    // The player is drawn by the procedural rig; its feet find the ground with the controller's own rule.
+    createFigure: (c) => {
+      const figure = new RigFigure<Fixture>({
+        physics: new PlanckAdapter(c.world),
+        ground: (f) => c.player.supports(f),
+        ladders: c.level.ladders,
+        random: c.random,
+      });
+      rig = figure.rig;
+      return figure;
+    },
   });
+  if (rig) api.feet = [0, 1].map(() => ({ x: 0, y: 0, planted: false }));
   setGame(game);
   app.renderer.on('resize', () => game.resize());
   window.addEventListener('blur', () => game.pause(true));
@@ -76,6 +94,14 @@ async function main(api: GameTestApi, screens: Screens, setGame: (g: Game) => vo
     api.grounded = f.grounded;
     api.onLadder = f.onLadder;
     api.flashlightAngle = game.flashlightAngle;
+    if (rig) {
+      for (let i = 0; i < 2; i++) {
+        const foot = api.feet[i]!;
+        foot.x = rig.soles[i]!.x;
+        foot.y = rig.soles[i]!.y;
+        foot.planted = rig.planted(i as 0 | 1);
+      }
+    }
     requestAnimationFrame(frame);
   };
   api.ladders = level.ladders;
@@ -96,6 +122,7 @@ const api: GameTestApi = {
   player: { x: 0, y: 0, vx: 0, vy: 0, feetY: 0 },
   grounded: false,
   onLadder: false,
+  feet: [],
   flashlightAngle: 0,
   get updateMs() {
     const t = game?.updateTimer;

@@ -22,6 +22,8 @@ export interface GameTestApi {
   player: { x: number; y: number; vx: number; vy: number; feetY: number };
   grounded: boolean;
   onLadder: boolean;
+  /** The figure's feet, near then far: the soles (m) and whether each is planted. Empty without a rig. */
+  feet: { x: number; y: number; planted: boolean }[];
   /** Direction of the flashlight beam from the hand, radians (atan2, y down). */
   flashlightAngle: number;
   /** The game's own update per frame (physics + animation + light, not rendering), ms, over the last 300 frames. */

@@ -53,7 +53,7 @@ export class PlayerController {
     fraction: number,
   ) => {
     if (fixture.getBody() === this.body || fixture.isSensor()) return -1;
-    if (!this.standsOn(fixture)) return -1;
+    if (!this.supports(fixture)) return -1;
     if (normal.y > -GROUND_NORMAL) return -1;
     this.rayHit = true;
     return fraction;
@@ -224,8 +224,12 @@ export class PlayerController {
     this.body.setGravityScale(1);
   }
 
-  /** Whether a fixture can hold the player up right now (ladder tops only from above, and not while climbing). */
-  private standsOn(fixture: Fixture): boolean {
+  /**
+   * Whether a fixture can hold the player up right now: the level's walls and floors always, a ladder's top only
+   * from above and not while climbing, never the player's own body. The rig's foot rays use the same rule.
+   */
+  supports(fixture: Fixture): boolean {
+    if (fixture.getBody() === this.body) return false;
     const data = levelFixtureData(fixture);
     if (data?.kind !== 'ladderTop') return true;
     if (this.ladder) return false;
@@ -237,7 +241,7 @@ export class PlayerController {
     const a = contact.getFixtureA();
     const b = contact.getFixtureB();
     const other = a.getBody() === this.body ? b : b.getBody() === this.body ? a : undefined;
-    if (other && !this.standsOn(other)) contact.setEnabled(false);
+    if (other && !this.supports(other)) contact.setEnabled(false);
   }
 
   /** Three short rays down from the soles (left, middle, right); any ground hit counts. */
