@@ -7,17 +7,10 @@
  * reachable (a planck build that renamed its internals), the adapter falls back to `world.rayCast` (clipping to
  * the closest hit by returning its fraction) and `world.queryAABB` followed by the same exact tests.
  */
-import type { AABBValue, Fixture, Shape, Transform, World } from 'planck';
+import type { AABBValue, Fixture, World } from 'planck';
 import type { Vec2Like } from '../math/Vec2';
-import {
-  circleVsPolygon,
-  distSqPointSegment,
-  rayResult,
-  rayVsCircle,
-  rayVsPolygon,
-  rayVsSegment,
-} from '../physics/geometry';
 import type { PhysicsAdapter, QueryFilter, RayHit } from '../physics/PhysicsAdapter';
+import { overlapsFixture, PlanckQuery, rayFixture } from './fixtureTests';
 
 /** Options of a {@link PlanckAdapter}. */
 export interface PlanckAdapterDef {
@@ -40,17 +33,6 @@ interface TreeNodeLike {
   userData: { fixture: Fixture; childIndex: number } | null;
 }
 
-/** Shape internals read by the exact tests (declared by planck as hidden members). @internal */
-interface ShapeInternals {
-  m_p: Vec2Like;
-  m_radius: number;
-  m_vertex1: Vec2Like;
-  m_vertex2: Vec2Like;
-  m_vertices: Vec2Like[];
-  m_normals: Vec2Like[];
-  m_count: number;
-}
-
 function rootOf(world: World): TreeNodeLike | null | undefined {
   const bp = (world as unknown as { m_broadPhase?: { m_tree?: { m_root?: TreeNodeLike | null } } })
     .m_broadPhase;
@@ -60,6 +42,7 @@ function rootOf(world: World): TreeNodeLike | null | undefined {
 /**
  * @example
  * import { World, Box, Vec2 } from 'planck';
+ * import { createRayHit } from 'procanim';
  * import { PlanckAdapter } from 'procanim/planck';
  * const world = new World({ gravity: new Vec2(0, -10) });
  * world.createBody().createFixture(new Box(10, 0.5));
@@ -75,20 +58,11 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   /** Traversal stack, grown once and reused. @internal */
   private readonly stack: TreeNodeLike[] = [];
 
-  // State of the fallback query callbacks, which are made once here rather than per call.
-  // Query state lives in fields: V8 boxes doubles passed to calls it does not inline, so the tree walks take
-  // no numeric arguments and a query allocates nothing.
-  private qx = 0;
-  private qy = 0;
-  private qdx = 0;
-  private qdy = 0;
-  private qr = 0;
+  /** The query in progress (numbers in an object, not in arguments, so nothing is boxed). @internal */
+  private readonly q = new PlanckQuery();
+  // Read by the fallback query callbacks, which are made once here rather than per call.
   private qFilter: QueryFilter<Fixture> | undefined = undefined;
   private qFound = false;
-  private rBest = 1;
-  private rHit = false;
-  private rnx = 0;
-  private rny = 0;
   private readonly from = { x: 0, y: 0 };
   private readonly to = { x: 0, y: 0 };
   private readonly box = { lowerBound: { x: 0, y: 0 }, upperBound: { x: 0, y: 0 } } satisfies AABBValue;
@@ -110,12 +84,12 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     const dx = to.x * k - px;
     const dy = to.y * k - py;
     if (!Number.isFinite(px + py + dx + dy) || (dx === 0 && dy === 0)) return false;
-    this.qx = px;
-    this.qy = py;
-    this.qdx = dx;
-    this.qdy = dy;
-    this.rBest = 1;
-    this.rHit = false;
+    this.q.x = px;
+    this.q.y = py;
+    this.q.dx = dx;
+    this.q.dy = dy;
+    this.q.best = 1;
+    this.q.hit = false;
     this.qFilter = filter;
     if (this.fast) this.rayTree();
     else {
@@ -126,29 +100,29 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       this.world.rayCast(this.from, this.to, this.onRayFixture);
     }
     this.qFilter = undefined;
-    if (!this.rHit) return false;
-    const t = this.rBest;
+    if (!this.q.hit) return false;
+    const t = this.q.best;
     out.fraction = t;
     out.point.x = (px + dx * t) * this.pixelsPerMeter;
     out.point.y = (py + dy * t) * this.pixelsPerMeter;
-    out.normal.x = this.rnx;
-    out.normal.y = this.rny;
+    out.normal.x = this.q.nx;
+    out.normal.y = this.q.ny;
     return true;
   }
 
   overlapCircle(center: Vec2Like, radius: number, filter?: QueryFilter<Fixture>): boolean {
     const k = 1 / this.pixelsPerMeter;
-    this.qx = center.x * k;
-    this.qy = center.y * k;
-    this.qr = radius * k;
+    this.q.x = center.x * k;
+    this.q.y = center.y * k;
+    this.q.r = radius * k;
     return this.overlapQuery(filter);
   }
 
   containsPoint(point: Vec2Like, filter?: QueryFilter<Fixture>): boolean {
     const k = 1 / this.pixelsPerMeter;
-    this.qx = point.x * k;
-    this.qy = point.y * k;
-    this.qr = 0;
+    this.q.x = point.x * k;
+    this.q.y = point.y * k;
+    this.q.r = 0;
     return this.overlapQuery(filter);
   }
 
@@ -158,9 +132,9 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   }
 
   private overlapQuery(filter: QueryFilter<Fixture> | undefined): boolean {
-    const x = this.qx;
-    const y = this.qy;
-    const r = this.qr;
+    const x = this.q.x;
+    const y = this.q.y;
+    const r = this.q.r;
     if (!Number.isFinite(x + y + r) || r < 0) return false;
     this.qFilter = filter;
     this.qFound = false;
@@ -177,10 +151,10 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   }
 
   private rayTree(): void {
-    const px = this.qx;
-    const py = this.qy;
-    const dx = this.qdx;
-    const dy = this.qdy;
+    const px = this.q.x;
+    const py = this.q.y;
+    const dx = this.q.dx;
+    const dy = this.q.dy;
     const root = rootOf(this.world);
     if (!root) return;
     const stack = this.stack;
@@ -196,8 +170,8 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       const node = stack[--sp]!;
       const lo = node.aabb.lowerBound;
       const hi = node.aabb.upperBound;
-      const ex = px + dx * this.rBest;
-      const ey = py + dy * this.rBest;
+      const ex = px + dx * this.q.best;
+      const ey = py + dy * this.q.best;
       if (Math.max(px, ex) < lo.x || Math.min(px, ex) > hi.x) continue;
       if (Math.max(py, ey) < lo.y || Math.min(py, ey) > hi.y) continue;
       const cx = (lo.x + hi.x) * 0.5;
@@ -205,7 +179,7 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       if (Math.abs(vx * (px - cx) + vy * (py - cy)) - (avx * (hi.x - cx) + avy * (hi.y - cy)) > 0) continue;
       if (node.child1 === null || node.child1 === undefined) {
         const proxy = node.userData;
-        if (proxy && this.accepts(proxy.fixture)) this.rayFixture(proxy.fixture, proxy.childIndex);
+        if (proxy && this.accepts(proxy.fixture)) rayFixture(this.q, proxy.fixture, proxy.childIndex);
       } else {
         stack[sp++] = node.child1;
         if (node.child2) stack[sp++] = node.child2;
@@ -214,9 +188,9 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
   }
 
   private overlapTree(): void {
-    const x = this.qx;
-    const y = this.qy;
-    const r = this.qr;
+    const x = this.q.x;
+    const y = this.q.y;
+    const r = this.q.r;
     const root = rootOf(this.world);
     if (!root) return;
     const stack = this.stack;
@@ -229,7 +203,11 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
       if (x + r < lo.x || x - r > hi.x || y + r < lo.y || y - r > hi.y) continue;
       if (node.child1 === null || node.child1 === undefined) {
         const proxy = node.userData;
-        if (proxy && this.accepts(proxy.fixture) && this.overlapsFixture(proxy.fixture, proxy.childIndex)) {
+        if (
+          proxy &&
+          this.accepts(proxy.fixture) &&
+          overlapsFixture(this.q, proxy.fixture, proxy.childIndex)
+        ) {
           this.qFound = true;
           return;
         }
@@ -237,59 +215,6 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
         stack[sp++] = node.child1;
         if (node.child2) stack[sp++] = node.child2;
       }
-    }
-  }
-
-  /** Exact ray test of one fixture child against the clipped ray; keeps the closest hit. */
-  private rayFixture(fixture: Fixture, child: number): void {
-    const px = this.qx;
-    const py = this.qy;
-    const dx = this.qdx;
-    const dy = this.qdy;
-    const shape = fixture.getShape() as Shape & ShapeInternals;
-    const xf = fixture.getBody().getTransform();
-    const best = this.rBest;
-    let t = -1;
-    switch (shape.getType()) {
-      case 'circle': {
-        const c = shape.m_p;
-        t = rayVsCircle(px, py, dx, dy, best, wx(xf, c), wy(xf, c), shape.m_radius);
-        break;
-      }
-      case 'polygon':
-        t = rayVsPolygon(
-          px,
-          py,
-          dx,
-          dy,
-          best,
-          shape.m_vertices,
-          shape.m_normals,
-          shape.m_count,
-          xf.p.x,
-          xf.p.y,
-          xf.q.c,
-          xf.q.s,
-        );
-        break;
-      case 'edge': {
-        const a = shape.m_vertex1;
-        const b = shape.m_vertex2;
-        t = rayVsSegment(px, py, dx, dy, best, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b));
-        break;
-      }
-      case 'chain': {
-        const a = shape.m_vertices[child]!;
-        const b = shape.m_vertices[child + 1]!;
-        t = rayVsSegment(px, py, dx, dy, best, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b));
-        break;
-      }
-    }
-    if (t >= 0 && (t < best || !this.rHit)) {
-      this.rBest = t;
-      this.rHit = true;
-      this.rnx = rayResult.nx;
-      this.rny = rayResult.ny;
     }
   }
 
@@ -301,76 +226,24 @@ export class PlanckAdapter implements PhysicsAdapter<Fixture> {
     fraction: number,
   ): number => {
     if (!this.accepts(fixture)) return -1;
-    if (!this.rHit || fraction < this.rBest) {
-      this.rHit = true;
-      this.rBest = fraction;
-      this.rnx = normal.x;
-      this.rny = normal.y;
+    if (!this.q.hit || fraction < this.q.best) {
+      this.q.hit = true;
+      this.q.best = fraction;
+      this.q.nx = normal.x;
+      this.q.ny = normal.y;
     }
     return fraction;
   };
-
-  /** Exact circle (radius 0: point) test against one fixture child, in metres. Edges and chains have no inside. */
-  private overlapsFixture(fixture: Fixture, child: number): boolean {
-    const x = this.qx;
-    const y = this.qy;
-    const r = this.qr;
-    const shape = fixture.getShape() as Shape & ShapeInternals;
-    const xf = fixture.getBody().getTransform();
-    switch (shape.getType()) {
-      case 'circle': {
-        const c = shape.m_p;
-        const ddx = x - wx(xf, c);
-        const ddy = y - wy(xf, c);
-        const rr = shape.m_radius + r;
-        return ddx * ddx + ddy * ddy <= rr * rr;
-      }
-      case 'polygon':
-        return circleVsPolygon(
-          x,
-          y,
-          r,
-          shape.m_vertices,
-          shape.m_normals,
-          shape.m_count,
-          xf.p.x,
-          xf.p.y,
-          xf.q.c,
-          xf.q.s,
-        );
-      case 'edge': {
-        if (r <= 0) return false;
-        const a = shape.m_vertex1;
-        const b = shape.m_vertex2;
-        return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
-      }
-      case 'chain': {
-        if (r <= 0) return false;
-        const a = shape.m_vertices[child]!;
-        const b = shape.m_vertices[child + 1]!;
-        return distSqPointSegment(x, y, wx(xf, a), wy(xf, a), wx(xf, b), wy(xf, b)) <= r * r;
-      }
-    }
-    return false;
-  }
 
   private readonly onQueryFixture = (fixture: Fixture): boolean => {
     if (!this.accepts(fixture)) return true;
     const count = fixture.getShape().getChildCount();
     for (let i = 0; i < count; i++) {
-      if (this.overlapsFixture(fixture, i)) {
+      if (overlapsFixture(this.q, fixture, i)) {
         this.qFound = true;
         return false;
       }
     }
     return true;
   };
-}
-
-function wx(xf: Transform, v: Vec2Like): number {
-  return xf.p.x + xf.q.c * v.x - xf.q.s * v.y;
-}
-
-function wy(xf: Transform, v: Vec2Like): number {
-  return xf.p.y + xf.q.s * v.x + xf.q.c * v.y;
 }
