@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { Input } from '../Input';
+import { Input, type InputSources } from '../Input';
 import { createInputState } from '../InputState';
 
 type Listener = (e: unknown) => void;
@@ -23,6 +23,10 @@ function fakePage() {
   return { keyTarget, pointerTarget, fire, listeners };
 }
 
+/** The fake page typed as the DOM sources `Input` takes (it only calls what the fake has). */
+const sources = (page: ReturnType<typeof fakePage>): InputSources =>
+  ({ keyTarget: page.keyTarget, pointerTarget: page.pointerTarget }) as unknown as InputSources;
+
 function pad(axes: number[], pressed: number[] = []): Gamepad {
   const buttons = Array.from({ length: 16 }, (_, i) => ({
     pressed: pressed.includes(i),
@@ -35,7 +39,7 @@ function pad(axes: number[], pressed: number[] = []): Gamepad {
 describe('Input', () => {
   it('merges keys by code: move, climb, jump held and pressed once', () => {
     const page = fakePage();
-    const input = new Input(page as never);
+    const input = new Input(sources(page));
     const s = createInputState();
     page.fire('keydown', { code: 'KeyD', repeat: false });
     page.fire('keydown', { code: 'KeyW', repeat: false });
@@ -55,7 +59,7 @@ describe('Input', () => {
   it('reads the gamepad: left stick with a dead zone, A as jump (edge), Start as pause, right stick aims', () => {
     const page = fakePage();
     let pads: (Gamepad | null)[] = [pad([0.1, 0.05, 0, 0])];
-    const input = new Input({ ...(page as never), getGamepads: () => pads });
+    const input = new Input({ ...sources(page), getGamepads: () => pads });
     const s = createInputState();
     input.sample(s);
     expect([s.moveX, s.moveY]).toEqual([0, 0]); // inside the dead zone
@@ -75,7 +79,7 @@ describe('Input', () => {
 
   it('hands the aim back to the mouse when it moves, in canvas coordinates', () => {
     const page = fakePage();
-    const input = new Input({ ...(page as never), getGamepads: () => [pad([0, 0, 1, 0])] });
+    const input = new Input({ ...sources(page), getGamepads: () => [pad([0, 0, 1, 0])] });
     const s = createInputState();
     input.sample(s);
     expect(s.aimSource).toBe('stick');
