@@ -143,7 +143,10 @@ export class MotionDirector {
     const from = this.current;
     this.current = s;
     for (const t of this.targets) {
-      copy(t.blendFrom, t.goal);
+      // The old pose is kept relative to the limb's attachment, so it rides along with a moving body.
+      t.anchorPosition(t.blendFrom);
+      t.blendFrom.x = t.goal.x - t.blendFrom.x;
+      t.blendFrom.y = t.goal.y - t.blendFrom.y;
       t.blendTime = 0;
       t.blendDuration = blendTime;
       t.selectTimer = 0;
@@ -291,15 +294,22 @@ export class MotionDirector {
     this.onPlanted.emit(e);
   }
 
-  /** goal = solverTarget, eased (smoothstep) from the pose at the last state change while a blend runs. */
+  /**
+   * goal = solverTarget, eased (smoothstep) while a blend runs from the pose the limb had at the state change,
+   * carried along with the limb's attachment.
+   */
   private output(t: Target, dt: number): void {
     const goal = t.goal;
     if (t.blendDuration > 0) {
       t.blendTime += dt;
       const u = t.blendTime >= t.blendDuration ? 1 : t.blendTime / t.blendDuration;
       const w = u * u * (3 - 2 * u);
-      goal.x = t.blendFrom.x + (t.solverTarget.x - t.blendFrom.x) * w;
-      goal.y = t.blendFrom.y + (t.solverTarget.y - t.blendFrom.y) * w;
+      // goal = lerp(attachment + old offset, solverTarget, w)
+      t.anchorPosition(goal);
+      const fx = goal.x + t.blendFrom.x;
+      const fy = goal.y + t.blendFrom.y;
+      goal.x = fx + (t.solverTarget.x - fx) * w;
+      goal.y = fy + (t.solverTarget.y - fy) * w;
       if (u >= 1) t.blendDuration = 0;
     } else copy(goal, t.solverTarget);
   }

@@ -117,7 +117,7 @@ export class Target {
   stalled = false;
   /** @internal The step was wanted but the gait held it back. */
   waiting = false;
-  /** @internal State blend: pose at the switch and progress in seconds. */
+  /** @internal State blend: the goal at the switch relative to the attachment, and progress in seconds. */
   readonly blendFrom: Vec2Like = { x: 0, y: 0 };
   /** @internal */
   blendTime = 0;

@@ -172,6 +172,27 @@ describe('MotionDirector', () => {
     expect(xs[29]).toBe(2);
   });
 
+  it('carries the old pose along with a moving body while blending', () => {
+    const body = { position: { x: 0, y: 0 }, velocity: { x: 0, y: 0 } };
+    const d = new MotionDirector({ body, targets: [{ start: { x: 0, y: -1 } }] });
+    const hold = { x: 0, y: -1 };
+    d.addRule('default', {
+      ...goTo(hold),
+      transition: (t) => Object.assign(t.solverTarget, t.currentTarget),
+    });
+    d.addRule('up', {
+      ...goTo({ x: 0, y: 5 }),
+      transition: (t) => Object.assign(t.solverTarget, t.currentTarget),
+    });
+    d.animate(1 / 60);
+    d.setState('up', 1);
+    body.position.x = 10; // the body jumps sideways at the switch
+    d.animate(1e-6);
+    // Almost no blend yet: the limb sits where it was relative to the body, not where it was in the world.
+    expect(d.targets[0]!.goal.x).toBeCloseTo(10, 3);
+    expect(d.targets[0]!.goal.y).toBeCloseTo(-1, 3);
+  });
+
   it('reports lift and plant with the footstep position and landing speed', () => {
     const d = director();
     d.addRule('default', { ...goTo({ x: 1, y: 0 }), transition: stepArc({ duration: 0.25, height: 0.5 }) });
@@ -201,6 +222,37 @@ describe('MotionDirector', () => {
     }
     expect(most).toBe(2);
     expect(planted).toBe(4);
+  });
+
+  it('keeps the gait rules whatever the limbs want (property)', () => {
+    fc.assert(
+      fc.property(
+        fc.integer({ min: 1, max: 3 }),
+        fc.array(fc.array(fc.boolean(), { minLength: 6, maxLength: 6 }), { minLength: 1, maxLength: 120 }),
+        (max, wants) => {
+          const d = director(6);
+          let frame = 0;
+          d.addRule('default', {
+            ...goTo({ x: 1, y: 0 }),
+            // Each frame each limb wants to step or not, at random; a new target each time.
+            targetSelector: (t) => {
+              t.nextTarget.x = frame + t.index * 0.1;
+              return true;
+            },
+            updateCondition: (t) => wants[frame % wants.length]![t.index]!,
+            transition: stepArc({ duration: 0.1 }),
+          });
+          d.limitStepping(max, [0, 1, 2, 3]).alternate(['limb 4'], ['limb 5']);
+          for (frame = 0; frame < 120; frame++) {
+            d.animate(1 / 60);
+            const inAir = d.targets.filter((t) => t.stepping);
+            expect(inAir.filter((t) => t.index < 4).length).toBeLessThanOrEqual(max);
+            expect(d.targets[4]!.stepping && d.targets[5]!.stepping).toBe(false);
+          }
+        },
+      ),
+      { numRuns: 60 },
+    );
   });
 
   it('keeps NaN from the caller out of the chains (property)', () => {
