@@ -98,6 +98,11 @@ export class Target {
   holding = false;
   /** Seconds since the current step began. */
   stepTime = 0;
+  /**
+   * Seconds this step should take, for transitions that honour it (`stepArc`): set it when the limb lifts
+   * (in `onLifted`) to time steps by speed. 0 leaves the transition's own duration. [default: 0]
+   */
+  stepDuration = 0;
   /** Distance from `stepFrom` to `currentTarget` at the start of the step. */
   stepLength = 0;
   /** Seconds since the last step began (or since the start). */

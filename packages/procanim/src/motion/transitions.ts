@@ -22,7 +22,7 @@ function positive(
 
 /** Options of {@link stepArc}. */
 export interface StepArcDef {
-  /** Seconds from lift to plant. [default: 0.25] */
+  /** Seconds from lift to plant, unless the limb's `stepDuration` is set (> 0). [default: 0.25] */
   duration?: number;
   /** Arc height as a fraction of the step length: longer steps lift higher. [default: 0.35] */
   height?: number;
@@ -63,7 +63,8 @@ export function stepArc(def: StepArcDef = {}): Transition {
       st.y = to.y;
       return;
     }
-    const u = t.stepTime >= duration ? 1 : t.stepTime / duration;
+    const d = t.stepDuration > 0 ? t.stepDuration : duration + 0;
+    const u = t.stepTime >= d ? 1 : t.stepTime / d;
     // Smoothstep along the ground; 4u(1 − u) is the unit parabola, 1 at mid-step and 0 at both ends.
     const s = u * u * (3 - 2 * u);
     // Math.min/max, not a ternary: a branch yielding the captured number would make V8 box the height.

@@ -72,6 +72,12 @@ describe('transitions', () => {
     t.stepping = false;
     stepArc()(t, 0);
     expect(t.solverTarget).toEqual({ x: 1, y: 0 });
+    // A per-step duration, set when the limb lifted, overrides the arc's own.
+    beginStep(t, 2, 0);
+    t.stepDuration = 0.5;
+    t.stepTime = 0.25;
+    stepArc({ duration: 0.1 })(t, 0);
+    expect(t.solverTarget.x).toBeCloseTo(1.5, 9);
   });
 
   it('moveToward moves at its speed and stops on the target', () => {
