@@ -119,6 +119,9 @@ function matrix(c: Case): number[][] {
   return m;
 }
 
+/** Landmarks (differential heuristic) for our searches: precomputed once per grid, like l1's planner. */
+const LANDMARKS = 8;
+
 function pathCase(report: Report, c: Case): void {
   const n = 100;
   const grid = Grid.fromTiles(c.tiles, c.width, c.height);
@@ -126,19 +129,25 @@ function pathCase(report: Report, c: Case): void {
   const path = new GridPath(c.width * 4);
   const start = { x: 0, y: 0 };
   const goal = { x: 0, y: 0 };
-  const ours = (i: number, connectivity: 4 | 8) => {
+  const ours = (i: number, connectivity: 4 | 8, landmarks = LANDMARKS) => {
     const k = (i % n) * 4;
     start.x = p[k]!;
     start.y = p[k + 1]!;
     goal.x = p[k + 2]!;
     goal.y = p[k + 3]!;
-    findPath(grid, start, goal, { connectivity }, path);
+    findPath(grid, start, goal, { connectivity, landmarks }, path);
     if (!path.found) throw new Error('bench: pair without path');
   };
   const big = c.width * c.height > 300_000;
   const opts = { runs: n, opsPerRun: 1, warmup: 10, unit: 'ms' as const };
+  // Landmark tables are built on the first search that asks (one per metric); timed apart, like l1's planner.
+  const t0 = process.hrtime.bigint();
+  ours(0, 8);
+  ours(0, 4);
+  const precompute = Number(process.hrtime.bigint() - t0) / 1e6;
   const ours8 = time((i) => ours(i, 8), opts);
   const ours4 = time((i) => ours(i, 4), opts);
+  const plain8 = time((i) => ours(i, 8, 0), opts);
 
   // PathFinding.js mutates its grid during a search, so every search needs a fresh clone (timed: it is the cost).
   const pfRuns = big ? 12 : n;
@@ -168,7 +177,9 @@ function pathCase(report: Report, c: Case): void {
   );
 
   // l1-path-finder indexes (row, column) on an ndarray of shape [height, width]; its planner is built once.
+  const t1 = process.hrtime.bigint();
   const planner = createPlanner(ndarray(c.tiles, [c.height, c.width]));
+  const plannerMs = Number(process.hrtime.bigint() - t1) / 1e6;
   const l1Samples = time((i) => {
     const k = (i % n) * 4;
     planner.search(p[k + 3]!, p[k + 2]!, p[k + 1]!, p[k]!);
@@ -195,6 +206,14 @@ function pathCase(report: Report, c: Case): void {
     met: (m) => stats(l1Samples) / m >= 0.5,
   });
   report.add(`${name} 4-way`, 'ms/search', ours4, { peer: 'l1-path-finder (4-way)', peerSamples: l1Samples });
+  report.add(`${name} 8-way without landmarks`, 'ms/search', plain8, {
+    peer: 'l1-path-finder (4-way)',
+    peerSamples: l1Samples,
+  });
+  report.add(`${name} precompute (${LANDMARKS} landmarks × 2 metrics)`, 'ms', [precompute], {
+    peer: 'l1-path-finder createPlanner',
+    peerSamples: [plannerMs],
+  });
 
   // Correctness beside speed: our 4-way lengths equal l1's; easystarjs's 8-way paths are longer than ours.
   let worst = 0;

@@ -7,6 +7,7 @@ import { CellHeap } from './CellHeap';
 import type { Grid } from './Grid';
 import type { GridPath } from './GridPath';
 import { jumpDiagonal, jumpStraight } from './jumpPoint';
+import { Landmarks } from './Landmarks';
 import { smoothPath } from './smoothPath';
 
 /** State of a {@link PathSearch}. */
@@ -43,6 +44,13 @@ export interface PathOptions {
    * far fewer expanded nodes. The budget of `step` then counts expanded jump points. [default: true]
    */
   jump?: boolean;
+  /**
+   * Landmarks for a differential heuristic (ALT): exact distances from this many cells, computed on the first
+   * search that asks for them and again after the grid changes (count + 1 Dijkstra passes over the grid, and
+   * 8 × count bytes per cell). Much faster searches in mazes and winding levels; paths stay shortest. Meant for
+   * grids that rarely change. 0 turns them off. [default: 0]
+   */
+  landmarks?: number;
 }
 
 const SQRT2 = Math.SQRT2;
@@ -79,6 +87,11 @@ export class PathSearch {
   private smooth = false;
   private jump = false;
   private version = -1;
+  /** Landmark tables per connectivity ([4-way, 8-way]), kept across searches. */
+  private readonly tables: (Landmarks | null)[] = [null, null];
+  private lm: Landmarks | null = null;
+  /** The goal's landmark distances, read once per search. */
+  private goalLm = new Float64Array(0);
 
   constructor(grid: Grid) {
     this.grid = grid;
@@ -110,6 +123,9 @@ export class PathSearch {
     this.heuristic = code;
     this.smooth = options.smooth === true;
     this.jump = options.jump !== false && this.eight && this.grid.costlyCells === 0;
+    const landmarks = options.landmarks ?? 0;
+    if (!Number.isInteger(landmarks) || landmarks < 0 || landmarks > 32)
+      throw new RangeError(`PathSearch: landmarks must be an integer in [0, 32], got ${landmarks}`);
     this.expanded = 0;
     this.open.size = 0;
     const grid = this.grid;
@@ -124,6 +140,7 @@ export class PathSearch {
     this.gy = gy + 1;
     this.startCell = (sy + 1) * grid.stride + sx + 1;
     this.goalCell = (gy + 1) * grid.stride + gx + 1;
+    this.useLandmarks(landmarks);
     this.restart();
     return this.status;
   }
@@ -315,7 +332,22 @@ export class PathSearch {
       heuristic: HEURISTICS[this.heuristic],
       smooth: this.smooth,
       jump: this.jump,
+      landmarks: this.lm?.count ?? 0,
     };
+  }
+
+  private useLandmarks(count: number): void {
+    this.lm = null;
+    if (count === 0) return;
+    const slot = this.eight ? 1 : 0;
+    let table = this.tables[slot]!;
+    if (table === null || table.count !== count || table.version !== this.grid.version) {
+      table = new Landmarks(this.grid, count, this.eight);
+      this.tables[slot] = table;
+    }
+    this.lm = table;
+    if (this.goalLm.length !== count) this.goalLm = new Float64Array(count);
+    this.goalLm.set(table.dist.subarray(this.goalCell * count, this.goalCell * count + count));
   }
 
   private restart(): void {
@@ -340,16 +372,32 @@ export class PathSearch {
     const y = (c / stride) | 0;
     const dx = Math.abs(c - y * stride - this.gx);
     const dy = Math.abs(y - this.gy);
+    let h: number;
     switch (this.heuristic) {
       case 0: // octile: min(dx, dy) diagonal steps of √2, the rest straight
-        return dx + dy + (SQRT2 - 2) * Math.min(dx, dy);
+        h = dx + dy + (SQRT2 - 2) * Math.min(dx, dy);
+        break;
       case 1:
-        return dx + dy;
+        h = dx + dy;
+        break;
       case 2:
-        return Math.sqrt(dx * dx + dy * dy);
+        h = Math.sqrt(dx * dx + dy * dy);
+        break;
       default:
-        return 0;
+        h = 0;
     }
+    const lm = this.lm;
+    if (lm !== null) {
+      // max over landmarks of |d(L, goal) − d(L, c)|; NaN (both unreachable from L) never wins a comparison
+      const k = lm.count;
+      const dist = lm.dist;
+      const goal = this.goalLm;
+      for (let i = 0, j = c * k; i < k; i++, j++) {
+        const d = Math.abs(goal[i]! - dist[j]!);
+        if (d > h) h = d;
+      }
+    }
+    return h;
   }
 
   private relax(c: number, ng: number, from: number): void {

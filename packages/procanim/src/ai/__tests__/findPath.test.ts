@@ -40,6 +40,7 @@ const gridArb = fc.record({
   maze: fc.boolean(),
   eight: fc.boolean(),
   jump: fc.boolean(),
+  landmarks: fc.constantFrom(0, 0, 1, 4),
   picks: fc.array(fc.tuple(fc.nat(), fc.nat(), fc.nat(), fc.nat()), { minLength: 1, maxLength: 6 }),
 });
 
@@ -49,7 +50,7 @@ describe('findPath', () => {
     timeout: 30_000,
   }, () => {
     fc.assert(
-      fc.property(gridArb, ({ width, height, density, seed, maze, eight, jump, picks }) => {
+      fc.property(gridArb, ({ width, height, density, seed, maze, eight, jump, landmarks, picks }) => {
         const grid = maze ? mazeGrid(width, height, seed) : randomGrid(width, height, density, seed);
         const path = new GridPath(1);
         for (const [a, b, c, d] of picks) {
@@ -58,7 +59,13 @@ describe('findPath', () => {
           const gx = c % width;
           const gy = d % height;
           const ref = dijkstra(grid, sx, sy, eight)[gy * width + gx]!;
-          findPath(grid, { x: sx, y: sy }, { x: gx, y: gy }, { connectivity: eight ? 8 : 4, jump }, path);
+          findPath(
+            grid,
+            { x: sx, y: sy },
+            { x: gx, y: gy },
+            { connectivity: eight ? 8 : 4, jump, landmarks },
+            path,
+          );
           if (!Number.isFinite(ref)) {
             expect(path.found).toBe(false);
             continue;
@@ -109,10 +116,14 @@ describe('findPath', () => {
     const scenarios = lines.slice(1).map((l) => l.split('\t'));
     expect(scenarios).toHaveLength(160);
     const path = new GridPath();
-    for (const jump of [true, false])
+    for (const [jump, landmarks] of [
+      [true, 0],
+      [false, 0],
+      [true, 4],
+    ] as const)
       for (const s of scenarios) {
         const [sx, sy, gx, gy, optimal] = [4, 5, 6, 7, 8].map((i) => Number(s[i]));
-        findPath(grid, { x: sx!, y: sy! }, { x: gx!, y: gy! }, { jump }, path);
+        findPath(grid, { x: sx!, y: sy! }, { x: gx!, y: gy! }, { jump, landmarks }, path);
         expect(path.found).toBe(true);
         expect(Math.abs(path.cost - optimal!)).toBeLessThan(1e-4);
         expect(Math.abs(walkPath(grid, path, true) - optimal!)).toBeLessThan(1e-4);
@@ -199,6 +210,25 @@ describe('findPath', () => {
           path.waypointY(i),
         ),
       ).toBe(true);
+  });
+
+  it('expands far fewer nodes with landmarks in a maze, and rebuilds them when the grid changes', () => {
+    const grid = mazeGrid(81, 61, 8);
+    const plain = new PathSearch(grid);
+    const alt = new PathSearch(grid);
+    plain.start(80, 0, 0, 60, { connectivity: 4 });
+    alt.start(80, 0, 0, 60, { connectivity: 4, landmarks: 4 });
+    plain.step();
+    alt.step();
+    expect(alt.expanded * 2).toBeLessThan(plain.expanded);
+    expect(alt.writePath(new GridPath()).cost).toBe(plain.writePath(new GridPath()).cost);
+    // open a shortcut: stale landmark distances could now overestimate, so they must be rebuilt
+    for (let x = 0; x < 81; x++) grid.setWalkable(x, 30, true);
+    for (let y = 0; y < 61; y++) grid.setWalkable(40, y, true);
+    const ref = dijkstra(grid, 80, 0, false)[60 * 81]!;
+    alt.start(80, 0, 0, 60, { connectivity: 4, landmarks: 4 });
+    alt.step();
+    expect(alt.writePath(new GridPath()).cost).toBeCloseTo(ref, 9);
   });
 
   it('refuses a heuristic that would overestimate', () => {

@@ -1,0 +1,106 @@
+/**
+ * Landmark (differential) heuristics, the "ALT" of Goldberg & Harrelson (2005): exact distances from a few
+ * landmark cells, computed once, give every search the lower bound |d(L, goal) − d(L, n)| ≤ d(n, goal) by the
+ * triangle inequality. In mazes and other winding levels, where straight-line estimates say little, this bound
+ * steers A* almost straight down the corridors. It is consistent, so paths stay shortest.
+ *
+ * @internal
+ */
+import { CellHeap } from './CellHeap';
+import type { Grid } from './Grid';
+
+export class Landmarks {
+  readonly count: number;
+  readonly eight: boolean;
+  /** Grid version the distances belong to. */
+  readonly version: number;
+  /** Distances, `count` per padded cell, interleaved so one node's bounds share a cache line. */
+  readonly dist: Float64Array;
+
+  /**
+   * Picks `count` landmarks by farthest-point selection in the largest component (each new landmark is the
+   * cell farthest from those chosen) and stores exact distances from each: count + 1 Dijkstra passes.
+   */
+  constructor(grid: Grid, count: number, eight: boolean) {
+    this.count = count;
+    this.eight = eight;
+    this.version = grid.version;
+    const n = grid.walk.length;
+    this.dist = new Float64Array(n * count).fill(Number.POSITIVE_INFINITY);
+    const one = new Float64Array(n);
+    const nearest = new Float64Array(n).fill(Number.POSITIVE_INFINITY);
+    const heap = new CellHeap(n);
+    let source = largestComponentCell(grid);
+    if (source < 0) return;
+    dijkstra(grid, source, eight, one, heap);
+    for (let k = 0; k < count; k++) {
+      // the farthest reachable cell from everything chosen so far (the first: from an arbitrary cell)
+      let best = -1;
+      let bestD = -1;
+      const from = k === 0 ? one : nearest;
+      for (let c = 0; c < n; c++) {
+        const d = from[c]!;
+        if (d < Number.POSITIVE_INFINITY && d > bestD) {
+          bestD = d;
+          best = c;
+        }
+      }
+      source = best;
+      dijkstra(grid, source, eight, one, heap);
+      const dist = this.dist;
+      for (let c = 0; c < n; c++) {
+        const d = one[c]!;
+        dist[c * count + k] = d;
+        if (d < nearest[c]!) nearest[c] = d;
+      }
+    }
+  }
+}
+
+/** A walkable cell (padded index) of the largest connected component, or -1 when none is walkable. */
+function largestComponentCell(grid: Grid): number {
+  const sizes = new Int32Array(grid.width * grid.height + 1);
+  let best = -1;
+  let bestSize = 0;
+  for (let y = 0; y < grid.height; y++)
+    for (let x = 0; x < grid.width; x++) {
+      const label = grid.componentOf(x, y);
+      if (label < 0) continue;
+      if (++sizes[label]! > bestSize) {
+        bestSize = sizes[label]!;
+        best = (y + 1) * grid.stride + x + 1;
+      }
+    }
+  return best;
+}
+
+/** Distances from `source` to every cell (Infinity where unreachable), with the search's own step rules. */
+function dijkstra(grid: Grid, source: number, eight: boolean, out: Float64Array, heap: CellHeap): void {
+  const { walk, cost, stride } = grid;
+  out.fill(Number.POSITIVE_INFINITY);
+  out[source] = 0;
+  heap.size = 0;
+  heap.push(source, 0, 0);
+  const done = new Uint8Array(walk.length);
+  const relax = (c: number, d: number, inHeap: boolean) => {
+    if (inHeap) heap.decrease(c, d, 0);
+    else heap.push(c, d, 0);
+    out[c] = d;
+  };
+  while (heap.size > 0) {
+    const c = heap.pop();
+    done[c] = 1;
+    const dc = out[c]!;
+    for (let k = 0; k < 8; k++) {
+      if (!eight && k >= 4) break;
+      const ox = k === 0 ? -1 : k === 1 ? 1 : k < 4 ? 0 : k === 4 || k === 6 ? -1 : 1;
+      const oy = k < 2 ? 0 : k === 2 ? -stride : k === 3 ? stride : k < 6 ? -stride : stride;
+      const nb = c + ox + oy;
+      if (walk[nb] !== 1 || done[nb] === 1) continue;
+      if (ox !== 0 && oy !== 0 && (walk[c + ox] !== 1 || walk[c + oy] !== 1)) continue;
+      const d = dc + (ox !== 0 && oy !== 0 ? Math.SQRT2 : 1) * cost[nb]!;
+      const old = out[nb]!;
+      if (d < old) relax(nb, d, old < Number.POSITIVE_INFINITY);
+    }
+  }
+}
