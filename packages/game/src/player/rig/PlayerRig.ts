@@ -44,6 +44,7 @@ import {
   HIP_HEIGHT,
   LAMP_GRIP_GAP,
   LAMP_LENGTH,
+  MAX_BOB,
   SHIN,
   THIGH,
   UPPER_ARM,
@@ -80,8 +81,6 @@ const TELEPORT = 1.5;
 const FALL_DELAY = 0.06;
 /** Bob: the pelvis drops at once to keep planted feet in reach, and rises back at this rate, 1/s. */
 const BOB_RISE = 12;
-/** Never drop the pelvis more than this, m. */
-const MAX_BOB = 0.14;
 /** Planted feet in reach of hips lowered to this share of the leg. */
 const BOB_REACH = 0.985;
 
@@ -301,8 +300,9 @@ export class PlayerRig<H = unknown> {
     const rest = soleY - HIP_HEIGHT;
     pose.pelvis.x = at.x;
     this.rest = rest;
-    this.settleBob(state === 'default' && !jumped, dt);
+    this.settleBob(state !== 'fall' && !jumped, dt);
     pose.pelvis.y = rest + this.bob;
+    pose.bob = this.bob;
     updateGait(pose);
 
     placeTorso(this.torso, pose, frame.aim, state === 'climb', dt, !this.started);
@@ -329,17 +329,18 @@ export class PlayerRig<H = unknown> {
   }
 
   /**
-   * The bob: how far the pelvis must come down (≥ 0, at most MAX_BOB) so every planted foot is within reach of
-   * the hip — the inverted pendulum of walking, lowest with the feet spread. Drops at once, rises eased.
+   * The bob: how far the pelvis must come down (≥ 0, at most MAX_BOB) so every planted foot (on the ground or a
+   * rung) is within reach of the hip — the inverted pendulum of walking, lowest with the feet spread. Drops at
+   * once, rises eased.
    */
-  private settleBob(walking: boolean, dt: number): void {
+  private settleBob(standing: boolean, dt: number): void {
     const x = this.pose.pelvis.x;
     const rest = this.rest;
     const reach = BOB_REACH * (THIGH + SHIN);
     let drop = 0;
-    for (let i = LEG_NEAR; walking && i <= LEG_FAR; i++) {
+    for (let i = LEG_NEAR; standing && i <= LEG_FAR; i++) {
       const t = this.director.targets[i]!;
-      if (t.stepping || t.memory !== CONTACT_GROUND) continue;
+      if (t.stepping || t.memory === CONTACT_NONE) continue;
       const dx = Math.min(Math.abs(t.goal.x - x), reach);
       const need = t.goal.y - Math.sqrt(reach * reach - dx * dx) - rest;
       if (need > drop) drop = need;

@@ -37,6 +37,8 @@ export interface RigPose {
   stride: number;
   /** Random offset of each leg's next landing point, m: drawn once per step (steps vary). */
   readonly spread: Float64Array;
+  /** How far the pelvis is lowered this frame (the bob), m. */
+  bob: number;
   /** Unit aim direction from the near shoulder (kept when the aim is unusable). */
   aimX: number;
   aimY: number;
@@ -61,6 +63,7 @@ export function createRigPose(): RigPose {
     walkStep: 0.25,
     stride: 0.1,
     spread: new Float64Array(2),
+    bob: 0,
     aimX: 1,
     aimY: 0,
   };
