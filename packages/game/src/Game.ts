@@ -184,7 +184,13 @@ export class Game {
     this.drawAt.x = f.previous.x + (f.position.x - f.previous.x) * alpha;
     this.drawAt.y = f.previous.y + (f.position.y - f.previous.y) * alpha;
     this.camera.update(this.drawAt, frameDt);
-    this.aim(input.aimSource, input.pointer, input.stick);
+    // Until the mouse or the stick is used, the beam keeps its start: straight ahead.
+    if (input.pointerSeen || input.aimSource === 'stick')
+      this.aim(input.aimSource, input.pointer, input.stick);
+    else {
+      const ahead = input.moveX !== 0 ? Math.sign(input.moveX) : f.facing;
+      this.player.setAim(this.drawAt.x + ahead * 3, this.drawAt.y - 0.2);
+    }
     this.figure.update(f, this.drawAt, frameDt);
     this.figure.hand(this.hand);
     this.flashlightAngle = Math.atan2(f.aim.y - this.hand.y, f.aim.x - this.hand.x);

@@ -41,6 +41,7 @@ export class Input {
   private pointerX = 0;
   private pointerY = 0;
   private mouseMoved = false;
+  private pointerSeen = false;
   private padJumpWas = false;
   private padStartWas = false;
   private padJumpPressed = false;
@@ -55,6 +56,7 @@ export class Input {
     this.pointerX = e.clientX - rect.left;
     this.pointerY = e.clientY - rect.top;
     this.mouseMoved = true;
+    this.pointerSeen = true;
   };
 
   constructor(private readonly sources: InputSources) {
@@ -121,6 +123,7 @@ export class Input {
     }
     out.pointer.x = this.pointerX;
     out.pointer.y = this.pointerY;
+    out.pointerSeen = this.pointerSeen;
     out.moveX = Math.max(-1, Math.min(1, moveX));
     out.moveY = Math.max(-1, Math.min(1, moveY));
     out.jumpHeld = jumpHeld;

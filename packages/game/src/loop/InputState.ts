@@ -19,6 +19,8 @@ export interface InputState {
   aimSource: 'mouse' | 'stick';
   /** Mouse pointer in CSS pixels relative to the canvas. */
   pointer: Vec2Like;
+  /** The pointer has moved at least once (before that, `pointer` means nothing). */
+  pointerSeen: boolean;
   /** Right-stick direction (unit length when `aimSource` is `stick`). */
   stick: Vec2Like;
 }
@@ -32,6 +34,7 @@ export function createInputState(): InputState {
     pausePressed: false,
     aimSource: 'mouse',
     pointer: { x: 0, y: 0 },
+    pointerSeen: false,
     stick: { x: 1, y: 0 },
   };
 }

@@ -83,9 +83,11 @@ describe('Input', () => {
     const s = createInputState();
     input.sample(s);
     expect(s.aimSource).toBe('stick');
+    expect(s.pointerSeen).toBe(false);
     page.fire('pointermove', { clientX: 110, clientY: 220 });
     input.sample(s);
     expect(s.aimSource).toBe('mouse');
     expect(s.pointer).toEqual({ x: 100, y: 200 });
+    expect(s.pointerSeen).toBe(true);
   });
 });
