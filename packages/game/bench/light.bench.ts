@@ -51,6 +51,55 @@ function generateMaze(width: number, height: number, random: RandomFn): TileMap 
   return { name: `maze ${width}×${height}`, solid, width, height };
 }
 
+/**
+ * The textbook method, as a baseline measured beside ours (Red Blob Games' "2d visibility" ray fan): for every
+ * segment endpoint within range, three rays (the endpoint's angle and ±1e-4 rad) plus the cone's sides, each
+ * tested against every segment within range; the hits sorted by angle. No grid, no cone culling.
+ */
+function rayFan(
+  coords: Float64Array,
+  n: number,
+  cone: { x: number; y: number; angle: number; halfWidth: number; range: number },
+  out: Float64Array,
+  angles: Float64Array,
+): number {
+  const { x: ox, y: oy, range } = cone;
+  let k = 0;
+  angles[k++] = -cone.halfWidth;
+  angles[k++] = cone.halfWidth;
+  for (let i = 0; i < n; i++) {
+    for (let e = 0; e < 2; e++) {
+      const dx = coords[i * 4 + e * 2]! - ox;
+      const dy = coords[i * 4 + e * 2 + 1]! - oy;
+      if (dx * dx + dy * dy > range * range) continue;
+      let rel = Math.atan2(dy, dx) - cone.angle;
+      rel -= Math.round(rel / (2 * Math.PI)) * 2 * Math.PI;
+      for (const d of [-1e-4, 0, 1e-4]) if (Math.abs(rel + d) < cone.halfWidth) angles[k++] = rel + d;
+    }
+  }
+  const sorted = angles.subarray(0, k).sort();
+  for (let j = 0; j < k; j++) {
+    const a = cone.angle + sorted[j]!;
+    const rx = Math.cos(a);
+    const ry = Math.sin(a);
+    let best = range;
+    for (let i = 0; i < n; i++) {
+      const ax = coords[i * 4]! - ox;
+      const ay = coords[i * 4 + 1]! - oy;
+      const ex = coords[i * 4 + 2]! - ox - ax;
+      const ey = coords[i * 4 + 3]! - oy - ay;
+      const den = rx * ey - ry * ex;
+      if (den === 0) continue;
+      const t = (ax * ey - ay * ex) / den;
+      const u = (ax * ry - ay * rx) / den;
+      if (t >= 0 && t < best && u >= 0 && u <= 1) best = t;
+    }
+    out[j * 2] = ox + rx * best;
+    out[j * 2 + 1] = oy + ry * best;
+  }
+  return k;
+}
+
 export default function (report: Report): void {
   const random = mulberry32(6);
   const map = existsSync(levelFile) ? loadLevel(levelFile) : generateMaze(100, 50, random);
@@ -81,9 +130,33 @@ export default function (report: Report): void {
     vertices += vis.compute(out, cone);
   };
 
+  const coords = Float64Array.from(segments.flatMap((s) => [s.ax, s.ay, s.bx, s.by]));
+  const fanOut = new Float64Array(segments.length * 12 + 8);
+  const fanAngles = new Float64Array(segments.length * 6 + 4);
+  const peer = (i: number): void => {
+    const k = (i & 4095) * 3;
+    cone.x = inputs[k]!;
+    cone.y = inputs[k + 1]!;
+    cone.angle = inputs[k + 2]!;
+    rayFan(coords, segments.length, cone, fanOut, fanAngles);
+  };
+
   const label = `light/visibility 90° 12 m, ${map.name} (${segments.length} segments)`;
-  const samples = time(call, { unit: 'ms', runs: 31 });
-  report.add(label, 'ms/call', samples, { goal: '≤ 0.3 ms', met: (m) => m <= 0.3 });
+  // Ours and the baseline in alternating short samples, so that both see the same load on a shared machine.
+  time(call, { unit: 'ms', runs: 5 });
+  time(peer, { unit: 'ms', runs: 5 });
+  const ours: number[] = [];
+  const theirs: number[] = [];
+  for (let r = 0; r < 61; r++) {
+    ours.push(...time(call, { unit: 'ms', runs: 1, opsPerRun: 256, warmup: 0 }));
+    theirs.push(...time(peer, { unit: 'ms', runs: 1, opsPerRun: 256, warmup: 0 }));
+  }
+  report.add(label, 'ms/call', ours, {
+    goal: '≤ 0.3 ms',
+    met: (m) => m <= 0.3,
+    peer: 'textbook ray fan',
+    peerSamples: theirs,
+  });
   vertices = 0;
   const calls = 4096;
   for (let i = 0; i < calls; i++) call(i);
