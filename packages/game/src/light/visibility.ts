@@ -1,6 +1,6 @@
 /**
  * The visibility polygon of a point over segment occluders, cut to a cone and a range: what a flashlight lights.
- * Pure maths over typed arrays, no renderer, no allocation per call.
+ * Pure maths over preallocated typed arrays, no renderer; a call creates no arrays or objects.
  */
 import type { Segment } from '../level/tileEdges';
 import { SegmentGrid } from './SegmentGrid';
@@ -131,7 +131,8 @@ export class VisibilityPolygon {
    * `range` from the origin. With `halfWidth ≥ π` the boundary closes on itself.
    *
    * Never throws: non-finite input, `range ≤ 0` or `halfWidth ≤ 0` give 0 vertices; a too-short `out` cuts the
-   * boundary short at `out.length / 2` vertices. Allocates nothing.
+   * boundary short at `out.length / 2` vertices. Creates no arrays or objects (the bench still measures about
+   * 32 bytes a call: two numbers V8 boxes in the optimised broad-phase loop).
    *
    * @param out receives `x, y` pairs (metres).
    * @param cone the light: origin, axis, half-width, range.
