@@ -54,12 +54,16 @@ export function solveCcd(
   } else maxIterations = readOptions(chain, options, 10);
   const weight = chain.weight;
   const tolerance = chain.tolerance;
-  let velocity = options?.velocity ?? 1;
-  if (!(velocity > 0)) velocity = velocity === 0 ? 0 : 1;
-  else if (velocity > 1) velocity = 1;
+  // Through the chain's field on both branches, so no local mixes a constant with a double (see two-bone).
+  chain.velocity = 1;
+  if (options !== undefined) {
+    const v = options.velocity;
+    if (v !== undefined && v >= 0 && v <= 1) chain.velocity = v;
+    else if (v !== undefined && v > 1) chain.velocity = 1;
+  }
+  const velocity = chain.velocity;
   chain.tx = tx;
   chain.ty = ty;
-  chain.velocity = velocity;
   if (weight === 0) {
     chain.weight = 1;
     return finishSolve(chain, 0, out);

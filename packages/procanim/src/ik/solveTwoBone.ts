@@ -55,13 +55,14 @@ export function solveTwoBone(
   }
   const xs = chain.xs;
   const ys = chain.ys;
-  let weight = 1;
-  let tolerance = chain.reach * 1e-3;
-  if (options !== undefined) {
-    readOptions(chain, options, 0);
-    weight = chain.weight;
-    tolerance = chain.tolerance;
-  }
+  // Through the chain's fields on both branches: a local merging a constant with a double read from the
+  // options would be kept boxed, and allocate.
+  if (options === undefined) {
+    chain.weight = 1;
+    chain.tolerance = chain.reach * 1e-3;
+  } else readOptions(chain, options, 0);
+  const weight = chain.weight;
+  const tolerance = chain.tolerance;
   if (weight === 0) {
     const err = Math.sqrt((xs[2]! - tx) ** 2 + (ys[2]! - ty) ** 2);
     return writeResult(out, true, err <= tolerance, err, 0);
@@ -113,6 +114,8 @@ export function solveTwoBone(
   const onePlus = (d - inner) * (d + inner) * invAb2;
   const oneMinus = (reach - d) * (reach + d) * invAb2;
   let c1 = (onePlus - oneMinus) / 2;
+  if (c1 < -1) c1 = -1;
+  else if (c1 > 1) c1 = 1;
   // Bone 0 turning by +σ off the line means the middle joint turns back by −σ.
   let s1 = -sigma * Math.sqrt(onePlus * oneMinus);
   // Limit tests take their vectors in the chain's registers; bone 1 is tested in bone 0's frame.
@@ -141,13 +144,16 @@ export function solveTwoBone(
   // angle: d = u·ê + u⊥·(−ê_y) with ê = e/|e|. Without limits |e| = d; dividing by |e| keeps d a unit vector.
   const ex = a + b * c1;
   let ey = b * s1;
-  const el = exact ? d : Math.sqrt(ex * ex + ey * ey);
-  // |e| ≥ |a − b| > 0 unless the bones are equal and fully folded (then e ≈ 0 and bone 0 keeps u).
+  // While exact, |e| is d itself, unless d is so small that rounding in e dominates it; reuse 1/d when d was
+  // not moved by softness or the reach clamps.
+  const small = chain.reach * 1e-4;
+  const el = exact && d > small ? d : Math.sqrt(ex * ex + ey * ey);
+  // |e| ≥ |a − b|; when that is next to nothing (equal bones folded flat) e has no direction worth the name
+  // and bone 0 keeps u.
   let dx = ux;
   let dy = uy;
-  if (el > TINY) {
-    // While exact, el is d itself: reuse 1/d when d was not moved by softness or the reach clamps.
-    const invEl = exact && d === dTarget && invD > 0 ? invD : 1 / el;
+  if (el > chain.reach * 1e-12) {
+    const invEl = exact && d > small && d === dTarget && invD > 0 ? invD : 1 / el;
     dx = (ux * ex + uy * ey) * invEl;
     dy = (uy * ex - ux * ey) * invEl;
   }
@@ -178,8 +184,8 @@ export function solveTwoBone(
     if (s1 !== 0 && kneeFits) {
       // Same |e|: only its y changes sign.
       ey = -ey;
-      const ox = el > TINY ? (ux * ex + uy * ey) / el : ux;
-      const oy = el > TINY ? (uy * ex - ux * ey) / el : uy;
+      const ox = el > chain.reach * 1e-12 ? (ux * ex + uy * ey) / el : ux;
+      const oy = el > chain.reach * 1e-12 ? (uy * ex - ux * ey) / el : uy;
       chain.refX = chain.baseCos;
       chain.refY = chain.baseSin;
       chain.dirX = ox;
