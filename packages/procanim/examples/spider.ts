@@ -1,6 +1,5 @@
 /** A six-legged spider walking over uneven planck ground: the README's example, run by a test. */
 import { Chain as Ground, Vec2, World } from 'planck';
-// A game imports these `from 'procanim'` and `from 'procanim/planck'`; the repository's own test imports the source.
 import {
   Chain,
   createRayHit,
@@ -11,8 +10,8 @@ import {
   type PlantedEvent,
   solveTwoBone,
   stepArc,
-} from '../src/index';
-import { PlanckAdapter } from '../src/planck';
+} from 'procanim';
+import { PlanckAdapter } from 'procanim/planck';
 
 /** A planck world with a bumpy ground line from x = −5 to 55 (metres, y up). */
 export function unevenGround(): World {

@@ -68,12 +68,16 @@ export function cross(a: Vec2Like, b: Vec2Like): number {
   return a.x * b.y - a.y * b.x;
 }
 
+// Math.sqrt rather than Math.hypot: V8 does not inline hypot, so its arguments and result are boxed (allocated)
+// on hot paths. The components here are world coordinates, far from hypot's overflow range.
 export function length(a: Vec2Like): number {
-  return Math.hypot(a.x, a.y);
+  return Math.sqrt(a.x * a.x + a.y * a.y);
 }
 
 export function distance(a: Vec2Like, b: Vec2Like): number {
-  return Math.hypot(b.x - a.x, b.y - a.y);
+  const dx = b.x - a.x;
+  const dy = b.y - a.y;
+  return Math.sqrt(dx * dx + dy * dy);
 }
 
 export function distanceSq(a: Vec2Like, b: Vec2Like): number {
@@ -84,7 +88,7 @@ export function distanceSq(a: Vec2Like, b: Vec2Like): number {
 
 /** Unit vector along a; a zero vector stays zero (never NaN). */
 export function normalize(out: Vec2Like, a: Vec2Like): Vec2Like {
-  const len = Math.hypot(a.x, a.y);
+  const len = Math.sqrt(a.x * a.x + a.y * a.y);
   if (len > 0) {
     out.x = a.x / len;
     out.y = a.y / len;

@@ -14,10 +14,13 @@ export type RandomFn = () => number;
  * random(); // the same sequence for seed 42 every run
  */
 export function mulberry32(seed: number): RandomFn {
-  let s = seed >>> 0;
+  // The state lives in a typed array, not a closure variable: V8 boxes a captured number that outgrows a small
+  // integer into a fresh heap number on every write, which would allocate on each draw.
+  const state = new Uint32Array(1);
+  state[0] = seed >>> 0;
   return () => {
-    s = (s + 0x6d2b79f5) >>> 0;
-    let t = s;
+    state[0] = state[0]! + 0x6d2b79f5;
+    let t = state[0]!;
     t = Math.imul(t ^ (t >>> 15), t | 1);
     t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
     return ((t ^ (t >>> 14)) >>> 0) / 4294967296;

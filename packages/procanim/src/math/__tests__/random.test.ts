@@ -32,3 +32,24 @@ describe('wrapAngle', () => {
     expect(wrapAngle(3 * Math.PI + 0.5)).toBeCloseTo(-Math.PI + 0.5);
   });
 });
+
+describe('mulberry32 reference values', () => {
+  it('matches the published mulberry32 sequence (state kept as an unsigned 32-bit integer)', () => {
+    // Reference: the common closure-based implementation, computed independently here.
+    const reference = (seed: number) => {
+      let a = seed >>> 0;
+      return () => {
+        a = (a + 0x6d2b79f5) >>> 0;
+        let t = a;
+        t = Math.imul(t ^ (t >>> 15), t | 1);
+        t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+        return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+      };
+    };
+    for (const seed of [0, 1, 42, 0xffffffff, -5]) {
+      const ours = mulberry32(seed);
+      const theirs = reference(seed);
+      for (let i = 0; i < 1000; i++) expect(ours()).toBe(theirs());
+    }
+  });
+});
