@@ -27,7 +27,10 @@ export interface ChainDef {
   restAngles?: readonly number[];
   /** World angle that bone 0's limit and rest angle are measured from. [default: 0] */
   baseAngle?: number;
-  /** Start mirrored (see {@link Chain.setMirrored}); limits and rest angles are written facing right. [default: false] */
+  /**
+   * Start as the mirror image of this definition (see {@link Chain.setMirrored}): `baseAngle`, limits and rest
+   * angles are written facing right, as for the unmirrored chain. [default: false]
+   */
   mirrored?: boolean;
 }
 
@@ -196,8 +199,8 @@ export class Chain {
     this.xs[0] = root.x;
     this.ys[0] = root.y;
     this.baseAngle = base;
-    if (def.mirrored === true) this.side = -1;
     this.reset();
+    if (def.mirrored === true) this.setMirrored(true);
   }
 
   /**

@@ -1,6 +1,7 @@
 /**
- * Options every solver shares. Plain objects: pass one literal made at set-up time and reuse it, so a solve
- * allocates nothing.
+ * Options every solver shares. Plain objects: make one at set-up time per limb (or per call site) and reuse
+ * it, so a solve allocates nothing. Omitting options is the fastest path. (A call site that is handed option
+ * objects of several different shapes may box one number per solve: V8 then reads the fields generically.)
  */
 import type { Chain } from './Chain';
 

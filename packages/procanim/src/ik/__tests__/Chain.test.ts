@@ -96,6 +96,19 @@ describe('Chain', () => {
     expect(c.effector().x).toBeCloseTo(e.x, 12);
   });
 
+  it('built mirrored is the same as built facing right and then mirrored', () => {
+    const def = { root: { x: 1, y: 0 }, lengths: [1, 2], restAngles: [0.3, -0.7], baseAngle: 0.4 };
+    const a = new Chain({ ...def, mirrored: true });
+    const b = new Chain(def);
+    b.setMirrored(true);
+    expect(a.mirrored).toBe(true);
+    expect(a.baseAngle).toBeCloseTo(b.baseAngle, 12);
+    for (let i = 0; i <= 2; i++) {
+      expect(a.xs[i]).toBeCloseTo(b.xs[i]!, 12);
+      expect(a.ys[i]).toBeCloseTo(b.ys[i]!, 12);
+    }
+  });
+
   it('applyLimits turns out-of-range bones to the nearer bound and keeps lengths', () => {
     const c = new Chain({
       root: { x: 0, y: 0 },
