@@ -81,26 +81,30 @@ function dijkstra(grid: Grid, source: number, eight: boolean, out: Float64Array,
   out[source] = 0;
   heap.size = 0;
   heap.push(source, 0, 0);
-  const done = new Uint8Array(walk.length);
-  const relax = (c: number, d: number, inHeap: boolean) => {
-    if (inHeap) heap.decrease(c, d, 0);
-    else heap.push(c, d, 0);
-    out[c] = d;
+  // A popped cell is final: its distance can no longer drop, so `d < out[nb]` alone skips settled cells.
+  const visit = (nb: number, d: number) => {
+    const old = out[nb]!;
+    if (d >= old) return;
+    out[nb] = d;
+    if (old < Number.POSITIVE_INFINITY) heap.decrease(nb, d, 0);
+    else heap.push(nb, d, 0);
   };
   while (heap.size > 0) {
     const c = heap.pop();
-    done[c] = 1;
     const dc = out[c]!;
-    for (let k = 0; k < 8; k++) {
-      if (!eight && k >= 4) break;
-      const ox = k === 0 ? -1 : k === 1 ? 1 : k < 4 ? 0 : k === 4 || k === 6 ? -1 : 1;
-      const oy = k < 2 ? 0 : k === 2 ? -stride : k === 3 ? stride : k < 6 ? -stride : stride;
-      const nb = c + ox + oy;
-      if (walk[nb] !== 1 || done[nb] === 1) continue;
-      if (ox !== 0 && oy !== 0 && (walk[c + ox] !== 1 || walk[c + oy] !== 1)) continue;
-      const d = dc + (ox !== 0 && oy !== 0 ? Math.SQRT2 : 1) * cost[nb]!;
-      const old = out[nb]!;
-      if (d < old) relax(nb, d, old < Number.POSITIVE_INFINITY);
-    }
+    const w = walk[c - 1] === 1;
+    const e = walk[c + 1] === 1;
+    const n = walk[c - stride] === 1;
+    const s = walk[c + stride] === 1;
+    if (w) visit(c - 1, dc + cost[c - 1]!);
+    if (e) visit(c + 1, dc + cost[c + 1]!);
+    if (n) visit(c - stride, dc + cost[c - stride]!);
+    if (s) visit(c + stride, dc + cost[c + stride]!);
+    if (!eight) continue;
+    const SQ = Math.SQRT2;
+    if (n && w && walk[c - stride - 1] === 1) visit(c - stride - 1, dc + SQ * cost[c - stride - 1]!);
+    if (n && e && walk[c - stride + 1] === 1) visit(c - stride + 1, dc + SQ * cost[c - stride + 1]!);
+    if (s && w && walk[c + stride - 1] === 1) visit(c + stride - 1, dc + SQ * cost[c + stride - 1]!);
+    if (s && e && walk[c + stride + 1] === 1) visit(c + stride + 1, dc + SQ * cost[c + stride + 1]!);
   }
 }
