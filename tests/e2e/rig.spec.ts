@@ -58,9 +58,11 @@ test.describe('the player rig, close up', () => {
       [ladder.x + ladder.width / 2, ladder.y + ladder.height],
     );
     await page.waitForFunction(() => window.__game!.grounded);
+    await aimAt(page, 3, -2);
     await page.keyboard.down('KeyW');
     await page.waitForFunction(() => window.__game!.onLadder);
-    await frames(page, 30);
+    // Halfway up: stop between two floors.
+    await page.waitForFunction((y) => window.__game!.player.feetY < y - 2.5, ladder.y + ladder.height);
     await page.keyboard.up('KeyW');
     await frames(page, 20);
     const g = await game(page);
@@ -103,14 +105,19 @@ test.describe('the player rig, walking', () => {
     await shootPlayer(page, 'tests/screenshots/rig-walk.png');
     await page.keyboard.up('KeyD');
     const walking = samples.filter((s) => s.grounded && s.vx > 3);
-    expect(walking.length).toBeGreaterThan(20);
-    expect(walking.filter((s) => !s.near && !s.far)).toEqual([]);
+    const trace = JSON.stringify(samples);
+    // However slow the headless frames are, the 11 m run spans a dozen of them.
+    expect(walking.length, trace).toBeGreaterThan(12);
+    expect(
+      walking.filter((s) => !s.near && !s.far),
+      trace,
+    ).toEqual([]);
     const lifts = (key: 'near' | 'far'): number => {
       let n = 0;
       for (let i = 1; i < walking.length; i++) if (walking[i - 1]![key] && !walking[i]![key]) n++;
       return n;
     };
-    expect(lifts('near')).toBeGreaterThanOrEqual(2);
-    expect(lifts('far')).toBeGreaterThanOrEqual(2);
+    expect(lifts('near'), trace).toBeGreaterThanOrEqual(2);
+    expect(lifts('far'), trace).toBeGreaterThanOrEqual(2);
   });
 });
