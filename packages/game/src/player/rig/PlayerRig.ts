@@ -80,7 +80,7 @@ const TELEPORT = 1.5;
 /** Airborne for less than this keeps the walking rule (small hops, seams), s. */
 const FALL_DELAY = 0.06;
 /** Bob: the pelvis drops at once to keep planted feet in reach, and rises back at this rate, 1/s. */
-const BOB_RISE = 12;
+const BOB_RISE = 25;
 /** Planted feet in reach of hips lowered to this share of the leg. */
 const BOB_REACH = 0.985;
 

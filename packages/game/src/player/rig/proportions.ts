@@ -22,7 +22,7 @@ export const NECK = 0.47;
 export const HEAD_CENTRE = 0.6;
 export const HEAD_RADIUS = 0.105;
 /** The most the pelvis comes down (the bob) to keep planted feet in reach, m. */
-export const MAX_BOB = 0.14;
+export const MAX_BOB = 0.1;
 /** Horizontal spread of the feet under the hips when standing, either side of the pelvis, m. */
 export const STANCE = 0.07;
 /** The far shoulder sits this much behind the near one (depth cue), m. */
