@@ -8,7 +8,7 @@
  * with `'add'` (the beam seen in the air). The canvas renderer has no `Mesh`
  * pipe, so the beam is one `Graphics` that is cleared and refilled every frame (never recreated).
  */
-import { Container, Graphics, Matrix, type Renderer, RenderTexture, Sprite, type Texture } from 'pixi.js';
+import { Container, Graphics, Matrix, type Renderer, RenderTexture, Sprite, Texture } from 'pixi.js';
 import type { RandomFn, Vec2Like } from 'procanim';
 import type { Segment } from '../level/tileEdges';
 import { Flicker } from './Flicker';
@@ -136,9 +136,16 @@ export class Lighting {
       this.exitGlows.push(g);
     }
     this.world.addChild(...this.exitGlows, this.playerGlow, this.beam);
-    this.scene.addChild(this.world);
+    // The canvas renderer remembers one blend mode for all its 2D contexts and skips setting it again; a
+    // lightmap canvas that was just resized (or created) has lost its state, so the first 'add' would be drawn
+    // as 'normal' (black squares). One ambient-coloured pixel drawn 'normal' first makes the next 'add' set it.
+    const primer = new Sprite(Texture.WHITE);
+    primer.tint = ((AMBIENT[0] * 255) << 16) | ((AMBIENT[1] * 255) << 8) | (AMBIENT[2] * 255);
+    primer.setSize(1, 1);
+    this.scene.addChild(primer, this.world);
 
-    this.lightmap = RenderTexture.create({ width: 2, height: 2, resolution: 1 });
+    // dynamic: sprites showing it follow its size when resize() changes it after it was first drawn.
+    this.lightmap = RenderTexture.create({ width: 2, height: 2, resolution: 1, dynamic: true });
     this.overlay = new Sprite(this.lightmap);
     this.overlay.blendMode = 'multiply';
     // Multiplying cannot lighten: over the near-black air the beam would vanish. A faint additive copy of the
