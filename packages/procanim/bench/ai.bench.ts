@@ -150,7 +150,7 @@ function pathCase(report: Report, c: Case): void {
   const plain8 = time((i) => ours(i, 8, 0), opts);
 
   // PathFinding.js mutates its grid during a search, so every search needs a fresh clone (timed: it is the cost).
-  const pfRuns = big ? 12 : n;
+  const pfRuns = big ? 8 : n;
   const pfGrid = new PF.Grid(c.width, c.height, matrix(c));
   const pf = new PF.AStarFinder({ diagonalMovement: PF.DiagonalMovement.OnlyWhenNoObstacles });
   const pfSamples = time(
@@ -158,7 +158,7 @@ function pathCase(report: Report, c: Case): void {
       const k = (i % n) * 4;
       pf.findPath(p[k]!, p[k + 1]!, p[k + 2]!, p[k + 3]!, pfGrid.clone());
     },
-    { runs: pfRuns, opsPerRun: 1, warmup: 2, unit: 'ms' },
+    { runs: pfRuns, opsPerRun: 1, warmup: 1, unit: 'ms' },
   );
 
   const es = new EasyStarJs();
@@ -173,7 +173,7 @@ function pathCase(report: Report, c: Case): void {
       es.findPath(p[k]!, p[k + 1]!, p[k + 2]!, p[k + 3]!, () => {});
       es.calculate();
     },
-    { runs: pfRuns, opsPerRun: 1, warmup: 2, unit: 'ms' },
+    { runs: pfRuns, opsPerRun: 1, warmup: 1, unit: 'ms' },
   );
 
   // l1-path-finder indexes (row, column) on an ndarray of shape [height, width]; its planner is built once.
