@@ -171,3 +171,25 @@ test.describe('the flashlight', () => {
     expect(g, `exit rgb ${rgb.map((v) => v.toFixed(1)).join(', ')}`).toBeGreaterThan(1.3 * Math.max(r, b));
   });
 });
+
+test.describe('the flashlight after a window resize, on a HiDPI screen', () => {
+  test.use({ deviceScaleFactor: 2 });
+  const spot = findSpot();
+
+  test('still lines up with the world: the cone lit, behind the wall and outside the cone dark', async ({
+    page,
+  }) => {
+    await startGame(page);
+    await page.evaluate((s) => window.__game!.teleport(s.x, s.y), spot.stand);
+    await page.waitForFunction(() => window.__game!.grounded);
+    await frames(page, 30);
+    await page.setViewportSize({ width: 900, height: 560 });
+    await frames(page, 90);
+    await aimAt(page, spot.behind);
+    const [inside, behind, outside] = await luminance(page, [spot.inside, spot.behind, spot.outside]);
+    await page.screenshot({ path: 'tests/screenshots/light-resized.png' });
+    const dark = Math.max(behind!, outside!);
+    expect(inside!, `inside ${inside}, behind ${behind}, outside ${outside}`).toBeGreaterThan(4 * dark);
+    expect(inside! - dark).toBeGreaterThan(25);
+  });
+});
