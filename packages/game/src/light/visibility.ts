@@ -3,6 +3,23 @@
  * Pure maths over preallocated typed arrays, no renderer; a call creates no arrays or objects.
  */
 import type { Segment } from '../level/tileEdges';
+import {
+  criticalAngles,
+  DX,
+  DY,
+  EPS,
+  inCone,
+  nearest,
+  OX,
+  OY,
+  RANGE,
+  REACH,
+  SPAN,
+  START,
+  TWO_PI,
+  VX,
+  VY,
+} from './candidateGeometry';
 import { SegmentGrid } from './SegmentGrid';
 import { sortFloat64 } from './sortFloat64';
 
@@ -29,23 +46,6 @@ export interface VisibilityOptions {
   /** Largest angle between two vertices along the range arc, radians. [default: π / 64] */
   arcStep?: number;
 }
-
-const TWO_PI = Math.PI * 2;
-// Slots of VisibilityPolygon.p: origin, cone start and span, range, the current ray and its reach.
-const OX = 0;
-const OY = 1;
-const START = 2;
-const SPAN = 3;
-const RANGE = 4;
-const DX = 5;
-const DY = 6;
-const REACH = 7;
-const VX = 8;
-const VY = 9;
-/** Distances (metres) below which the origin counts as lying on a segment's line. */
-const EPS = 1e-7;
-/** Tolerance on the segment parameter u, so a ray through a shared corner hits one of the two segments. */
-const U_EPS = 1e-9;
 
 /**
  * Computes visibility polygons over a fixed set of occluders. Build it once per level; call
@@ -174,7 +174,7 @@ export class VisibilityPolygon {
     this.emit();
 
     const m = this.gather();
-    const k = this.criticalAngles(m);
+    const k = criticalAngles(this.cand, m, this.p, this.angles);
     sortFloat64(this.angles, k);
 
     const angles = this.angles;
@@ -187,7 +187,7 @@ export class VisibilityPolygon {
       p[DX] = Math.cos(mid);
       p[DY] = Math.sin(mid);
       p[REACH] = range;
-      const s = this.nearest(m, 0);
+      const s = nearest(this.cand, m, this.p, 0);
       if (s < 0) {
         const steps = Math.ceil((t1 - t0) / this.arcStep);
         for (let j = 0; j <= steps; j++) {
@@ -293,7 +293,7 @@ export class VisibilityPolygon {
       cand[m * 4 + 1] = ay;
       cand[m * 4 + 2] = ex;
       cand[m * 4 + 3] = ey;
-      if (!onLine && !this.inCone(m)) continue;
+      if (!onLine && !inCone(this.cand, m, this.p)) continue;
       front[m] = side <= EPS ? 1 : 0;
       if (front[m] === 0) backs++;
       m++;
@@ -304,7 +304,7 @@ export class VisibilityPolygon {
     p[DX] = Math.cos(start + span / 2);
     p[DY] = Math.sin(start + span / 2);
     p[REACH] = Number.POSITIVE_INFINITY;
-    const first = this.nearest(m, 1);
+    const first = nearest(this.cand, m, this.p, 1);
     if (first >= 0 && front[first] === 0) return m;
     let w = 0;
     for (let c = 0; c < m; c++) {
@@ -319,108 +319,5 @@ export class VisibilityPolygon {
       w++;
     }
     return w;
-  }
-
-  /** Fills `angles` with the critical angles, relative to `start`, in [0, span]; returns how many. */
-  private criticalAngles(m: number): number {
-    const p = this.p;
-    const start = p[START]!;
-    const span = p[SPAN]!;
-    const range = p[RANGE]!;
-    const cand = this.cand;
-    const angles = this.angles;
-    const r2 = range * range;
-    angles[0] = 0;
-    angles[1] = span;
-    let k = 2;
-    for (let c = 0; c < m; c++) {
-      const ax = cand[c * 4]!;
-      const ay = cand[c * 4 + 1]!;
-      const ex = cand[c * 4 + 2]!;
-      const ey = cand[c * 4 + 3]!;
-      const ee = ex * ex + ey * ey;
-      if (Math.abs(ax * ey - ay * ex) / Math.sqrt(ee) <= EPS) {
-        // The origin is on the line: the segment blocks a half-plane bounded by the line's two directions.
-        const dir = Math.atan2(ey, ex);
-        angles[k++] = dir;
-        angles[k++] = dir + Math.PI;
-      } else {
-        angles[k++] = Math.atan2(ay, ax);
-        angles[k++] = Math.atan2(ay + ey, ax + ex);
-      }
-      // Crossings of the range circle: |a + u·e|² = r², roots u in (0, 1).
-      const b = ax * ex + ay * ey;
-      const cc = ax * ax + ay * ay - r2;
-      const disc = b * b - ee * cc;
-      if (disc <= 0) continue;
-      const sq = Math.sqrt(disc);
-      const u1 = (-b - sq) / ee;
-      const u2 = (-b + sq) / ee;
-      if (u1 > 0 && u1 < 1) angles[k++] = Math.atan2(ay + u1 * ey, ax + u1 * ex);
-      if (u2 > 0 && u2 < 1) angles[k++] = Math.atan2(ay + u2 * ey, ax + u2 * ex);
-    }
-    // Absolute angles to angles from the cone's start in [0, 2π); keep those strictly inside the cone.
-    let w = 2;
-    for (let j = 2; j < k; j++) {
-      // atan2 (or a line direction + π) lies in [−π, 2π], start in [0, 2π): rel starts in [−3π, 2π].
-      let rel = angles[j]! - start;
-      while (rel < 0) rel += TWO_PI;
-      while (rel >= TWO_PI) rel -= TWO_PI;
-      if (rel > 0 && rel < span) angles[w++] = rel;
-    }
-    return w;
-  }
-
-  /** Whether candidate `c` (off the origin's line) overlaps the cone [start, start + span] in angle. */
-  private inCone(c: number): boolean {
-    const span = this.p[SPAN]!;
-    if (span >= TWO_PI) return true;
-    const cand = this.cand;
-    const ax = cand[c * 4]!;
-    const ay = cand[c * 4 + 1]!;
-    const aa = Math.atan2(ay, ax);
-    let ra = aa - this.p[START]!;
-    while (ra < 0) ra += TWO_PI;
-    let d = Math.atan2(ay + cand[c * 4 + 3]!, ax + cand[c * 4 + 2]!) - aa;
-    // The segment subtends less than π from a point off its line: take the short way round.
-    d = d > Math.PI ? d - TWO_PI : d < -Math.PI ? d + TWO_PI : d;
-    const lo = ra + Math.min(0, d);
-    const hi = ra + Math.max(0, d);
-    return (
-      (lo <= span && hi >= 0) ||
-      (lo + TWO_PI <= span && hi + TWO_PI >= 0) ||
-      (lo - TWO_PI <= span && hi - TWO_PI >= 0)
-    );
-  }
-
-  /**
-   * Index of the candidate nearest along the ray `p[DX], p[DY]` that blocks it, or −1 if none does within
-   * `p[REACH]`. With `anySide`, the nearest crossing of either face (the inside-solid probe).
-   */
-  private nearest(m: number, anySide: 0 | 1): number {
-    const cand = this.cand;
-    const dx = this.p[DX]!;
-    const dy = this.p[DY]!;
-    let best = -1;
-    let bestT = this.p[REACH]!;
-    for (let c = 0; c < m; c++) {
-      const ax = cand[c * 4]!;
-      const ay = cand[c * 4 + 1]!;
-      const ex = cand[c * 4 + 2]!;
-      const ey = cand[c * 4 + 3]!;
-      // origin + t·d = a + u·e  ⇒  t = (a × e) / (d × e), u = (a × d) / (d × e).
-      const denom = dx * ey - dy * ex;
-      if (denom === 0) continue;
-      const t = (ax * ey - ay * ex) / denom;
-      if (t > bestT) continue;
-      const u = (ax * dy - ay * dx) / denom;
-      if (u < -U_EPS || u > 1 + U_EPS) continue;
-      // d × e < 0: the ray enters solid (crosses the front face), blocked from t = 0 on; else it leaves solid,
-      // blocked only past EPS so a light resting on a wall still shines away from it.
-      if (anySide === 1 ? t <= EPS : denom < 0 ? t < -EPS : t <= EPS) continue;
-      best = c;
-      bestT = t;
-    }
-    return best;
   }
 }
