@@ -19,6 +19,11 @@ import type { Vec2Like } from '../src/math/Vec2';
 import { bytesPerOp, type Report, time } from './harness.ts';
 
 const TARGETS = 4096;
+// Fixed batch sizes (about 5 ms a sample on an idle core) rather than calibrated ones, so that a busy machine
+// during calibration cannot leave tiny batches dominated by the timer's own cost.
+const FAST = { opsPerRun: 200_000, runs: 31 };
+const WARM = { opsPerRun: 20_000, runs: 31 };
+const COLD = { opsPerRun: 4_000, runs: 31 };
 
 function makeChain(bones: number, limited: boolean): Chain {
   const lengths = new Array<number>(bones).fill(1);
@@ -75,7 +80,7 @@ export default function (report: Report): void {
     const solve = (i: number) => {
       solveTwoBone(chain, targets[i & (TARGETS - 1)]!);
     };
-    report.add('ik/two-bone', 'ns/op', time(solve), { goal: '≤ 25 ns', met: (m) => m <= 25 });
+    report.add('ik/two-bone', 'ns/op', time(solve, FAST), { goal: '≤ 25 ns', met: (m) => m <= 25 });
     const limitedChain = new Chain({
       root: { x: 0, y: 0 },
       lengths: [1, 1],
@@ -89,7 +94,7 @@ export default function (report: Report): void {
       'ns/op',
       time((i) => {
         solveTwoBone(limitedChain, targets[i & (TARGETS - 1)]!);
-      }),
+      }, FAST),
     );
     report.add('ik/two-bone alloc', 'bytes/op', [bytesPerOp(solve, 100_000)], {
       goal: '0',
@@ -119,13 +124,13 @@ export default function (report: Report): void {
         };
         const goal = bones === 10 && !limited;
         const coldGoal = goal && label === 'fabrik';
-        report.add(`${name} cold`, 'ns/op', time(coldSolve));
+        report.add(`${name} cold`, 'ns/op', time(coldSolve, COLD));
         solver(chain, walk[0]!, { iterations: 100 });
         const warmGoal = label === 'fabrik' ? 600 : 3000;
         report.add(
           `${name} warm`,
           'ns/op',
-          time(warmSolve),
+          time(warmSolve, WARM),
           goal ? { goal: `≤ ${warmGoal} ns`, met: (m) => m <= warmGoal } : {},
         );
 
@@ -184,7 +189,7 @@ export default function (report: Report): void {
     const blended = (i: number) => {
       solveFabrik(chain, walk[pingPong(i)]!, half);
     };
-    report.add('ik/fabrik 10 bones warm weight 0.5', 'ns/op', time(blended));
+    report.add('ik/fabrik 10 bones warm weight 0.5', 'ns/op', time(blended, WARM));
     report.add('ik/fabrik 10 bones warm weight 0.5 alloc', 'bytes/op', [bytesPerOp(blended, 100_000)], {
       goal: '0',
       met: (m) => m < 1,
@@ -196,7 +201,7 @@ export default function (report: Report): void {
       'ns/op',
       time((i) => {
         solveCcd(chain, walk[pingPong(i)]!, slow);
-      }),
+      }, WARM),
     );
   }
 }

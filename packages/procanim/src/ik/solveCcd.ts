@@ -12,7 +12,7 @@ import type { Chain } from './Chain';
 import { type IterativeIkOptions, readOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
 import { applyLimits, boundDirection, clampDirection, TINY_SQ } from './limits';
-import { finishSolve, pointAt, restoreLengths } from './solveSteps';
+import { finishSolve, pointAtOutOfReach, restoreLengths } from './solveSteps';
 
 /** Options of {@link solveCcd}. */
 export interface CcdOptions extends IterativeIkOptions {
@@ -78,8 +78,7 @@ export function solveCcd(
     const rx = tx - chain.xs[0]!;
     const ry = ty - chain.ys[0]!;
     const straight = chain.reach - tolerance;
-    if (rx * rx + ry * ry >= straight * straight) {
-      pointAt(chain);
+    if (rx * rx + ry * ry >= straight * straight && pointAtOutOfReach(chain)) {
       iterations = 1;
     } else if (velocity > 0) {
       while (iterations < maxIterations) {

@@ -16,7 +16,7 @@ import { type IterativeIkOptions, readOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
 import { applyLimits, clampDirection, TINY_SQ } from './limits';
 import { turnToward } from './solveCcd';
-import { finishSolve, pointAt } from './solveSteps';
+import { finishSolve, pointAtOutOfReach } from './solveSteps';
 
 /** Options of {@link solveFabrik}. */
 export interface FabrikOptions extends IterativeIkOptions {}
@@ -79,8 +79,7 @@ export function solveFabrik(
     const ry = ty - rootY;
     // Within tolerance of full reach the straight chain is already an answer (and FABRIK's slowest case).
     const straight = chain.reach - tolerance;
-    if (rx * rx + ry * ry >= straight * straight) {
-      pointAt(chain);
+    if (rx * rx + ry * ry >= straight * straight && pointAtOutOfReach(chain)) {
       iterations = 1;
     } else {
       while (iterations < maxIterations) {

@@ -3,7 +3,7 @@
  * after rigid rotations, and finishing (weight blend, result). The target, velocity, weight and tolerance
  * travel in the chain's registers (see `Chain`), so no step boxes a number.
  */
-import { blendPose } from './blend';
+import { blendPose, savePose } from './blend';
 import type { Chain } from './Chain';
 import type { IkResult } from './IkResult';
 import { clampDirection, TINY_SQ } from './limits';
@@ -50,6 +50,36 @@ export function pointAt(chain: Chain): void {
     ux = dx;
     uy = dy;
   }
+}
+
+/**
+ * @internal
+ * The start of a solve toward a target beyond reach. A free chain is pointed straight at it and is done
+ * (returns true). A limited chain is pointed as straight as its limits allow, a greedy pose that is not always
+ * closer than the pose it started from: the closer of the two is kept, and the solver iterates on from there
+ * (returns false), so no solve ever ends farther from the target than it began.
+ */
+export function pointAtOutOfReach(chain: Chain): boolean {
+  if (!chain.hasLimits) {
+    pointAt(chain);
+    return true;
+  }
+  // With weight < 1 the solve has saved this very pose already; with weight 1 the scratch is free.
+  if (chain.weight === 1) savePose(chain);
+  const n = chain.boneCount;
+  const xs = chain.xs;
+  const ys = chain.ys;
+  let dx = xs[n]! - chain.tx;
+  let dy = ys[n]! - chain.ty;
+  const before = dx * dx + dy * dy;
+  pointAt(chain);
+  dx = xs[n]! - chain.tx;
+  dy = ys[n]! - chain.ty;
+  if (dx * dx + dy * dy > before) {
+    xs.set(chain.prevXs);
+    ys.set(chain.prevYs);
+  }
+  return false;
 }
 
 /**

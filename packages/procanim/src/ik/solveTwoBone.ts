@@ -118,13 +118,13 @@ export function solveTwoBone(
   else if (c1 > 1) c1 = 1;
   // Bone 0 turning by +σ off the line means the middle joint turns back by −σ.
   let s1 = -sigma * Math.sqrt(onePlus * oneMinus);
-  // Limit tests take their vectors in the chain's registers; bone 1 is tested in bone 0's frame.
-  chain.refX = 1;
-  chain.refY = 0;
   // While no limit bites, the effector lands on the root→target line at distance d: |e| = d and the error is
   // |dTarget − d|, which saves two square roots.
   let exact = true;
   if (chain.limited[1] === 1) {
+    // Limit tests take their vectors in the chain's registers; bone 1 is tested in bone 0's frame.
+    chain.refX = 1;
+    chain.refY = 0;
     chain.dirX = c1;
     chain.dirY = s1;
     if (clampDirection(chain, 1, side)) {

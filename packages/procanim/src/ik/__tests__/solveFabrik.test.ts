@@ -35,11 +35,13 @@ describe('solveFabrik', () => {
 
   it('aims as straight as the limits allow at an unreachable target', () => {
     const c = new Chain({ root, lengths: [1, 1, 1], limits: [{ min: -0.3, max: 0.3 }, null, null] });
-    solveFabrik(c, { x: 0, y: 10 });
-    expect(c.localAngle(0)).toBeCloseTo(0.3, 12);
+    const r = solveFabrik(c, { x: 0, y: 10 });
+    expect(c.localAngle(0)).toBeCloseTo(0.3, 9);
     expect(c.withinLimits()).toBe(true);
-    // The free bones after the held one point from their joint at the target.
-    expect(c.angle(1)).toBeCloseTo(Math.atan2(10 - c.ys[1]!, -c.xs[1]!), 12);
+    // At least as close as the free bones pointing from the held one's end straight at the target.
+    const greedy = Math.hypot(0 - Math.cos(0.3), 10 - Math.sin(0.3)) - 2;
+    expect(r.error).toBeLessThanOrEqual(greedy + 1e-9);
+    expect(r.reached).toBe(false);
   });
 
   it('converges in a few iterations from the previous pose (warm start)', () => {
