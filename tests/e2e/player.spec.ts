@@ -32,7 +32,6 @@ test.describe('the player', () => {
     await page.keyboard.down('Space');
     await page.waitForFunction(() => !window.__game!.grounded);
     await page.waitForFunction((y) => window.__game!.player.feetY < y - 1.5, start.player.feetY);
-    await page.screenshot({ path: 'tests/screenshots/jump.png' });
     await page.keyboard.up('Space');
     await page.waitForFunction(() => window.__game!.grounded);
     const end = await game(page);

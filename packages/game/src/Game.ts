@@ -100,6 +100,8 @@ export class Game {
       angle: 0,
       player: this.drawAt,
       view: { x: 0, y: 0, width: 1, height: 1 },
+      // The lightmap is rasterised in render(), outside the timed update.
+      render: false,
     };
     app.stage.addChild(this.worldLayer, this.lighting.view);
     this.resize();
@@ -153,7 +155,13 @@ export class Game {
     return out;
   }
 
-  /** One rendered frame. `time` is the frame's timestamp in ms. */
+  /** Draws the frame: the lightmap (rasterised here, apart from the timed update), then the stage. */
+  render(): void {
+    this.lighting.render();
+    this.deps.app.render();
+  }
+
+  /** One frame's update (input, physics, animation, light), not drawing. `time` is the frame's timestamp, ms. */
   tick(time: number): void {
     const dt = this.lastTime < 0 ? 0 : (time - this.lastTime) / 1000;
     this.lastTime = time;

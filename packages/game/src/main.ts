@@ -77,7 +77,7 @@ async function main(api: GameTestApi, screens: Screens, setGame: (g: Game) => vo
   const frame = (time: number): void => {
     try {
       game.tick(time);
-      app.render();
+      game.render();
     } catch (err) {
       // A bug, not a level problem: stop the loop and say what happened rather than freeze silently.
       fail(err);
