@@ -6,49 +6,24 @@
  * the hip, and with no ground there either it dangles. Metres, y down; no rendering here.
  */
 import {
-  Chain,
+  type Chain,
   createRayHit,
   Listeners,
-  MotionDirector,
+  type MotionDirector,
   type PhysicsAdapter,
   type PlantedEvent,
   type QueryFilter,
   type RandomFn,
-  solveTwoBone,
   type Target,
-  type TwoBoneOptions,
   type Vec2Like,
 } from 'procanim';
 import type { Rect } from '../../level/Level';
 import { findLadder } from '../findLadder';
 import type { PlayerFrame } from '../PlayerFrame';
-import { gripSelector, holdGrip } from './armParts';
-import { byLimb, byLimbTransition, never } from './byLimb';
-import { CLIMB_STEP, rungCondition, rungSelector, rungTransition } from './climbParts';
-import {
-  dangleSelector,
-  dangleTransition,
-  rollSpread,
-  stanceOffset,
-  stepDuration,
-  updateGait,
-  walkCondition,
-  walkSelector,
-  walkTransition,
-} from './legParts';
+import { aimFrom, placeGrips, pointLamp } from './flashlight';
+import { stanceOffset, updateGait } from './legParts';
 import { placeTorso, type TorsoPose, turnHead } from './placeTorso';
-import {
-  AIM_REACH,
-  ANKLE_HEIGHT,
-  FOREARM,
-  HIP_HEIGHT,
-  LAMP_GRIP_GAP,
-  LAMP_LENGTH,
-  MAX_BOB,
-  SHIN,
-  THIGH,
-  UPPER_ARM,
-} from './proportions';
+import { ANKLE_HEIGHT, HIP_HEIGHT, MAX_BOB, SHIN, THIGH } from './proportions';
 import {
   ARM_FAR,
   ARM_NEAR,
@@ -60,7 +35,9 @@ import {
   LEG_NEAR,
   type RigPose,
 } from './RigPose';
+import { armChain, createRigDirector, legChain } from './rigDirector';
 
+/** The rig director's states: walk (`default`), stand (a fallback), climb, fall. */
 export type RigState = 'default' | 'stand' | 'climb' | 'fall';
 
 /** How to build a {@link PlayerRig}. */
@@ -83,9 +60,6 @@ const FALL_DELAY = 0.06;
 const BOB_RISE = 25;
 /** Planted feet in reach of hips lowered to this share of the leg. */
 const BOB_REACH = 0.985;
-
-const LEG_OPTIONS: TwoBoneOptions = { flip: true };
-const ARM_OPTIONS: TwoBoneOptions = {};
 
 /** Slack (m) above and below a ladder within which the climbing body still counts as on it. */
 const LADDER_SLACK = 0.6;
@@ -154,28 +128,9 @@ export class PlayerRig<H = unknown> {
     this.physics = def.physics;
     this.ground = def.ground;
     this.ladders = def.ladders;
-    const down = Math.PI / 2;
-    const leg = (): Chain =>
-      new Chain({
-        root: { x: 0, y: 0 },
-        lengths: [THIGH, SHIN],
-        baseAngle: down,
-        // The knee bends forward only: the shin turns clockwise (y down) off the thigh facing right.
-        limits: [null, { min: 0.02, max: 2.6 }],
-        restAngles: [0, 0.1],
-      });
-    const arm = (): Chain =>
-      new Chain({
-        root: { x: 0, y: 0 },
-        lengths: [UPPER_ARM, FOREARM],
-        baseAngle: down,
-        // The elbow bends the other way: the forearm turns counter-clockwise off the upper arm.
-        limits: [null, { min: -2.7, max: -0.02 }],
-        restAngles: [0, -0.3],
-      });
-    this.legs = [leg(), leg()];
-    this.arms = [arm(), arm()];
     const pose = this.pose;
+    this.legs = [legChain(), legChain()];
+    this.arms = [armChain(), armChain()];
     this.torso = {
       pelvis: pose.pelvis,
       shoulder: { x: 0, y: 0 },
@@ -184,57 +139,7 @@ export class PlayerRig<H = unknown> {
       angle: -Math.PI / 2,
       headAngle: 0,
     };
-    const limb = (name: string, chain: Chain, options: TwoBoneOptions, anchor: Vec2Like) => ({
-      name,
-      chain,
-      solve: solveTwoBone,
-      solveOptions: options,
-      anchor,
-    });
-    this.director = new MotionDirector({
-      targets: [
-        limb('leg near', this.legs[0], LEG_OPTIONS, pose.pelvis),
-        limb('leg far', this.legs[1], LEG_OPTIONS, pose.pelvis),
-        limb('arm near', this.arms[0], ARM_OPTIONS, pose.shoulders[0]),
-        limb('arm far', this.arms[1], ARM_OPTIONS, pose.shoulders[1]),
-      ],
-      blendTime: 0.15,
-    });
-    const random = def.random;
-    const legs = { pose, physics: def.physics, ground: def.ground, maxDrop: MAX_BOB };
-    const grip = gripSelector(pose);
-    this.director
-      .addRule('default', {
-        targetSelector: byLimb(walkSelector(legs), grip),
-        updateCondition: byLimb(walkCondition(pose), never),
-        transition: byLimbTransition(walkTransition(pose), holdGrip),
-      })
-      .addRule('stand', {
-        targetSelector: byLimb(walkSelector(legs, true), grip),
-        updateCondition: byLimb(walkCondition(pose, true), never),
-        transition: byLimbTransition(walkTransition(pose), holdGrip),
-      })
-      .addRule('climb', {
-        targetSelector: rungSelector(pose),
-        updateCondition: rungCondition,
-        transition: rungTransition(pose),
-      })
-      .addRule('fall', {
-        targetSelector: byLimb(dangleSelector(pose), grip),
-        updateCondition: never,
-        transition: byLimbTransition(dangleTransition(), holdGrip),
-      })
-      .addFallback('climb', 'default')
-      .addFallback('default', 'stand')
-      .addFallback('stand', 'fall')
-      // A leg never lifts while the other is in the air; on a ladder each hand moves with the opposite foot.
-      .alternate([LEG_NEAR, ARM_FAR], [LEG_FAR, ARM_NEAR]);
-    this.director.onLifted.add((e) => {
-      const t = e.target;
-      const vx = pose.velocity.x;
-      pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP : stepDuration(vx < 0 ? -vx : vx);
-      if (t.index <= LEG_FAR) rollSpread(pose, t.index, random);
-    });
+    this.director = createRigDirector(pose, this.legs, this.arms, def);
     this.director.onPlanted.add((e) => {
       const t = e.target;
       if (t.index <= LEG_FAR && (t.memory === CONTACT_GROUND || t.memory === CONTACT_RUNG))
@@ -306,9 +211,9 @@ export class PlayerRig<H = unknown> {
     updateGait(pose);
 
     placeTorso(this.torso, pose, frame.aim, state === 'climb', dt, !this.started);
-    this.aim(frame.aim);
+    aimFrom(pose, this.torso.shoulder, frame.aim);
     turnHead(this.torso, pose, state === 'climb', dt, !this.started);
-    this.placeGrips();
+    placeGrips(pose);
 
     if (state !== this.director.state) this.enter(state);
     if (jumped || !this.started) this.placeLimbs();
@@ -347,28 +252,6 @@ export class PlayerRig<H = unknown> {
     }
     if (drop > MAX_BOB) drop = MAX_BOB;
     this.bob = drop >= this.bob ? drop : this.bob + (drop - this.bob) * (1 - Math.exp(-BOB_RISE * dt));
-  }
-
-  /** Unit aim direction from the near shoulder; kept when the aim is not finite or on the shoulder. */
-  private aim(point: Vec2Like): void {
-    const s = this.torso.shoulder;
-    const dx = point.x - s.x;
-    const dy = point.y - s.y;
-    const d = Math.sqrt(dx * dx + dy * dy);
-    if (!(d > 1e-6) || !Number.isFinite(d)) return;
-    this.pose.aimX = dx / d;
-    this.pose.aimY = dy / d;
-  }
-
-  private placeGrips(): void {
-    const pose = this.pose;
-    const s = pose.shoulders[0];
-    const near = pose.grips[0];
-    const far = pose.grips[1];
-    near.x = s.x + pose.aimX * AIM_REACH;
-    near.y = s.y + pose.aimY * AIM_REACH;
-    far.x = near.x - pose.aimX * LAMP_GRIP_GAP;
-    far.y = near.y - pose.aimY * LAMP_GRIP_GAP;
   }
 
   private enter(state: RigState): void {
@@ -431,15 +314,6 @@ export class PlayerRig<H = unknown> {
       s.x = c.xs[2]!;
       s.y = c.ys[2]! + ANKLE_HEIGHT;
     }
-    const arm = this.arms[0];
-    const hx = arm.xs[2]!;
-    const hy = arm.ys[2]!;
-    // The lamp points at the aim from the hand that holds it (on a ladder the hand is on a rung).
-    const dx = aim.x - hx;
-    const dy = aim.y - hy;
-    if (Number.isFinite(dx) && Number.isFinite(dy) && dx * dx + dy * dy > 1e-6)
-      this.beamAngle = Math.atan2(dy, dx);
-    this.lens.x = hx + Math.cos(this.beamAngle) * LAMP_LENGTH;
-    this.lens.y = hy + Math.sin(this.beamAngle) * LAMP_LENGTH;
+    pointLamp(this, this.arms[0], aim);
   }
 }

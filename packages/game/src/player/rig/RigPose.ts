@@ -16,6 +16,7 @@ export const CONTACT_NONE = 0;
 export const CONTACT_GROUND = 1;
 export const CONTACT_RUNG = 2;
 
+/** The per-frame state the rule parts read (see the file comment). */
 export interface RigPose {
   /** `1` facing right, `-1` facing left. */
   facing: 1 | -1;
@@ -44,6 +45,7 @@ export interface RigPose {
   aimY: number;
 }
 
+/** A pose at the origin, facing right. */
 export function createRigPose(): RigPose {
   return {
     facing: 1,

@@ -6,6 +6,7 @@
 import type { Target, Transition } from 'procanim';
 import { ARM_NEAR, CONTACT_NONE, type RigPose } from './RigPose';
 
+/** Offers each hand its grip on the flashlight (`pose.grips`); never fails. */
 export function gripSelector(pose: RigPose): (t: Target) => boolean {
   return (t) => {
     const g = pose.grips[t.index - ARM_NEAR]!;

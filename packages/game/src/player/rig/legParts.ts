@@ -73,6 +73,7 @@ export function stanceOffset(index: number, facing: number): number {
   return index === LEG_NEAR ? facing * STANCE : -facing * STANCE;
 }
 
+/** What the walking parts need: the rig's pose, the physics to ray cast, and which shapes are ground. */
 export interface LegPartsDef<H> {
   pose: RigPose;
   physics: PhysicsAdapter<H>;
