@@ -4,7 +4,8 @@
  */
 import type { Vec2Like } from '../math/Vec2';
 import { createIkResult, type IkResult } from './IkResult';
-import { packLimits } from './limits';
+import { LIMIT_STRIDE, packLimits } from './limits';
+import { FULL_CIRCLE, validateChainDef } from './validateChainDef';
 
 /** A joint's allowed range, in radians, relative to the parent bone (bone 0: relative to `baseAngle`). */
 export interface JointLimit {
@@ -119,86 +120,40 @@ export class Chain {
 
   /** @throws Error naming the field and the value when `def` is invalid. */
   constructor(def: ChainDef) {
-    if (def === null || typeof def !== 'object')
-      throw new Error(`ChainDef must be an object, got ${String(def)}`);
-    const { root, lengths } = def;
-    if (!root || !Number.isFinite(root.x) || !Number.isFinite(root.y)) {
-      throw new Error(`ChainDef.root must be a finite {x, y}, got ${show(root)}`);
-    }
-    if (!Array.isArray(lengths) || lengths.length === 0) {
-      throw new Error(`ChainDef.lengths must be a non-empty array of bone lengths, got ${show(lengths)}`);
-    }
-    const n = lengths.length;
+    validateChainDef(def);
+    const n = def.lengths.length;
     this.boneCount = n;
-    this.lengths = new Float64Array(n);
+    this.lengths = Float64Array.from(def.lengths);
     let reach = 0;
-    for (let i = 0; i < n; i++) {
-      const l = lengths[i];
-      if (typeof l !== 'number' || !Number.isFinite(l) || l <= 0) {
-        throw new Error(`ChainDef.lengths[${i}] must be a finite number > 0, got ${show(l)}`);
-      }
-      this.lengths[i] = l;
-      reach += l;
-    }
+    for (let i = 0; i < n; i++) reach += this.lengths[i]!;
     this.reach = reach;
     this.invTwoAb = n >= 2 ? 1 / (2 * this.lengths[0]! * this.lengths[1]!) : 0;
-    const base = def.baseAngle ?? 0;
-    if (!Number.isFinite(base))
-      throw new Error(`ChainDef.baseAngle must be a finite number, got ${show(base)}`);
-    if (def.limits !== undefined && (!Array.isArray(def.limits) || def.limits.length > n)) {
-      throw new Error(`ChainDef.limits must be an array of at most ${n} entries, got ${show(def.limits)}`);
-    }
-    if (def.restAngles !== undefined && (!Array.isArray(def.restAngles) || def.restAngles.length !== n)) {
-      throw new Error(`ChainDef.restAngles must be an array of ${n} angles, got ${show(def.restAngles)}`);
-    }
     this.limitMin = new Float64Array(n).fill(Number.NEGATIVE_INFINITY);
     this.limitMax = new Float64Array(n).fill(Number.POSITIVE_INFINITY);
     this.limited = new Uint8Array(n);
-    this.limitData = new Float64Array(n * 7);
+    this.limitData = new Float64Array(n * LIMIT_STRIDE);
+    this.restAngles = new Float64Array(n);
     let any = false;
     for (let i = 0; i < n; i++) {
       const lim = def.limits?.[i];
-      if (lim === null || lim === undefined) continue;
-      const { min, max } = lim;
-      if (typeof min !== 'number' || !Number.isFinite(min) || min < -Math.PI) {
-        throw new Error(`ChainDef.limits[${i}].min must be a finite angle ≥ −π, got ${show(min)}`);
+      if (lim && lim.max - lim.min < FULL_CIRCLE) {
+        this.limitMin[i] = lim.min;
+        this.limitMax[i] = lim.max;
+        this.limited[i] = 1;
+        packLimits(this.limitData, i, lim.min, lim.max);
+        any = true;
       }
-      if (typeof max !== 'number' || !Number.isFinite(max) || max > Math.PI) {
-        throw new Error(`ChainDef.limits[${i}].max must be a finite angle ≤ π, got ${show(max)}`);
-      }
-      if (min > max) throw new Error(`ChainDef.limits[${i}] has min > max: ${show(lim)}`);
-      if (max - min >= 2 * Math.PI - 1e-12) continue; // the whole circle: free
-      this.limitMin[i] = min;
-      this.limitMax[i] = max;
-      this.limited[i] = 1;
-      packLimits(this.limitData, i, min, max);
-      any = true;
+      // Rest angles default to 0, or to the nearer bound when 0 is outside the limit.
+      this.restAngles[i] = def.restAngles?.[i] ?? Math.min(Math.max(0, this.limitMin[i]!), this.limitMax[i]!);
     }
     this.hasLimits = any;
-    this.restAngles = new Float64Array(n);
-    for (let i = 0; i < n; i++) {
-      const a = def.restAngles?.[i];
-      if (a === undefined) {
-        this.restAngles[i] = Math.min(Math.max(0, this.limitMin[i]!), this.limitMax[i]!);
-        continue;
-      }
-      if (typeof a !== 'number' || !Number.isFinite(a)) {
-        throw new Error(`ChainDef.restAngles[${i}] must be a finite number, got ${show(a)}`);
-      }
-      if (a < this.limitMin[i]! || a > this.limitMax[i]!) {
-        throw new Error(
-          `ChainDef.restAngles[${i}] = ${a} is outside limits[${i}] [${this.limitMin[i]}, ${this.limitMax[i]}]`,
-        );
-      }
-      this.restAngles[i] = a;
-    }
     this.xs = new Float64Array(n + 1);
     this.ys = new Float64Array(n + 1);
     this.prevXs = new Float64Array(n + 1);
     this.prevYs = new Float64Array(n + 1);
-    this.xs[0] = root.x;
-    this.ys[0] = root.y;
-    this.baseAngle = base;
+    this.xs[0] = def.root.x;
+    this.ys[0] = def.root.y;
+    this.baseAngle = def.baseAngle ?? 0;
     this.reset();
     if (def.mirrored === true) this.setMirrored(true);
   }
@@ -326,14 +281,5 @@ export class Chain {
       if (a < min - epsilon || a > max + epsilon) return false;
     }
     return true;
-  }
-}
-
-function show(v: unknown): string {
-  if (typeof v === 'number' || v === undefined || v === null) return String(v);
-  try {
-    return JSON.stringify(v);
-  } catch {
-    return String(v);
   }
 }
