@@ -30,6 +30,7 @@ const VIEW_HEIGHT_M = 14;
 /** How far from the hand the right stick aims, m. */
 const STICK_REACH = 6;
 
+/** What a {@link Game} is built from; time and randomness are injected. */
 export interface GameDeps {
   app: Application;
   level: Level;
@@ -53,6 +54,12 @@ export interface FigureContext {
   random: RandomFn;
 }
 
+/**
+ * @example
+ * const game = new Game({ app, level, input, screens, random: createRandom(params), now: () => performance.now() });
+ * const frame = (t: number) => { game.tick(t); game.render(); requestAnimationFrame(frame); };
+ * requestAnimationFrame(frame);
+ */
 export class Game {
   state: GameState = 'title';
   readonly world = new World({ gravity: { x: 0, y: GRAVITY } });

@@ -4,8 +4,10 @@
  */
 import type { Rect } from './level/Level';
 
+/** The game's screens: title, play, pause, won (reached the exit), lost (caught). */
 export type GameState = 'title' | 'playing' | 'paused' | 'won' | 'lost';
 
+/** `window.__game`; mutated in place each frame, so tests read the latest values. */
 export interface GameTestApi {
   /** True once the renderer is up and the first frame can be drawn (also true on the error screen). */
   ready: boolean;
@@ -44,6 +46,7 @@ declare global {
   }
 }
 
+/** Makes `api` the page's `window.__game`. */
 export function publishTestApi(api: GameTestApi): void {
   window.__game = api;
 }

@@ -12,6 +12,7 @@ export interface Rect {
   height: number;
 }
 
+/** A level as the game uses it (from {@link parseTiledMap}). */
 export interface Level {
   /** Where it was loaded from, for messages (`levels/level1.tmj`). */
   file: string;

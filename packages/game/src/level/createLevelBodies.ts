@@ -17,6 +17,7 @@ export function levelFixtureData(fixture: Fixture): LevelFixtureData | undefined
   return d && (d.kind === 'solid' || d.kind === 'ladderTop') ? d : undefined;
 }
 
+/** What {@link createLevelBodies} built, for tests and the debug overlay. */
 export interface LevelBodies {
   /** Number of planck chains built from the merged edges. */
   chains: number;

@@ -4,6 +4,7 @@
  */
 import type { Vec2Like } from 'procanim';
 
+/** One frame of merged input; see the file comment. */
 export interface InputState {
   /** Horizontal move, −1 (left) … 1 (right). */
   moveX: number;
@@ -25,6 +26,7 @@ export interface InputState {
   stick: Vec2Like;
 }
 
+/** A neutral input state (nothing held, aim to the right), to be filled by `Input.sample`. */
 export function createInputState(): InputState {
   return {
     moveX: 0,

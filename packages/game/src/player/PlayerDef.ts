@@ -30,6 +30,7 @@ export interface PlayerDef {
   ladderSideSpeed?: number;
 }
 
+/** A {@link PlayerDef} with every default filled in and checked. */
 export type ResolvedPlayerDef = Required<PlayerDef>;
 
 const DEFAULTS: ResolvedPlayerDef = {

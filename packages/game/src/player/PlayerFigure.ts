@@ -8,6 +8,13 @@ import type { Container } from 'pixi.js';
 import type { Vec2Like } from 'procanim';
 import type { PlayerFrame } from './PlayerFrame';
 
+/**
+ * @example
+ * const figure: PlayerFigure = new PlaceholderFigure(); // or the rig's RigFigure
+ * world.addChild(figure.view);
+ * figure.update(player.frame, drawAt, dt);
+ * lighting.update(dt, { origin: figure.hand(hand), ... });
+ */
 export interface PlayerFigure {
   /** Drawn in metres: the game adds it to the world container (scaled to pixels per metre). */
   readonly view: Container;

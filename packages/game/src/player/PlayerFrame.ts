@@ -5,6 +5,7 @@
  */
 import type { Vec2Like } from 'procanim';
 
+/** See the file comment; one instance per player, updated in place. */
 export interface PlayerFrame {
   /** Body centre now (after the last physics step). */
   position: Vec2Like;
@@ -30,6 +31,7 @@ export interface PlayerFrame {
   airTime: number;
 }
 
+/** A frame at the origin, facing right, on nothing: the controller fills it in. */
 export function createPlayerFrame(): PlayerFrame {
   return {
     position: { x: 0, y: 0 },

@@ -1,9 +1,8 @@
 /**
- * Draws the level's stone, back wall, ladders and exit door into a Graphics, in texture pixels: cold grey-blue
+ * Draws the level's stone, back wall, ladders and exit door onto a 2D canvas, in texture pixels: cold grey-blue
  * blocks with a little per-tile variation, bevels where stone meets open air, and hairline cracks. Deterministic:
  * the variation comes from a hash of the tile's coordinates, so the same level always looks the same.
  */
-import type { Graphics } from 'pixi.js';
 import type { Level } from '../level/Level';
 
 /** A 32-bit integer hash of a tile and a salt (a few rounds of xorshift-multiply), in [0, 1). */
@@ -12,6 +11,30 @@ function hash(x: number, y: number, salt: number): number {
   h = Math.imul(h ^ (h >>> 13), 1274126177);
   h ^= h >>> 16;
   return (h >>> 0) / 4294967296;
+}
+
+/** The few canvas calls used, so any 2D context (DOM or offscreen) fits. */
+export type Canvas2D = Pick<
+  CanvasRenderingContext2D,
+  | 'fillStyle'
+  | 'strokeStyle'
+  | 'lineWidth'
+  | 'globalAlpha'
+  | 'fillRect'
+  | 'strokeRect'
+  | 'beginPath'
+  | 'moveTo'
+  | 'lineTo'
+  | 'stroke'
+>;
+
+function css(color: number): string {
+  return `#${color.toString(16).padStart(6, '0')}`;
+}
+
+function rect(g: Canvas2D, x: number, y: number, w: number, h: number, color: number): void {
+  g.fillStyle = css(color);
+  g.fillRect(x, y, w, h);
 }
 
 function shade(base: number, amount: number): number {
@@ -29,11 +52,12 @@ const BACK = 0x161a20;
  * Draws tiles `[x0, x1) × [y0, y1)` with tile `(x0, y0)` at the origin, `px` pixels per tile.
  *
  * @example
- * const g = new Graphics();
- * drawTiles(g, level, 0, 0, 32, 32, 32);
+ * const canvas = document.createElement('canvas');
+ * canvas.width = canvas.height = 32 * 32;
+ * drawTiles(canvas.getContext('2d')!, level, 0, 0, 32, 32, 32);
  */
 export function drawTiles(
-  g: Graphics,
+  g: Canvas2D,
   level: Level,
   x0: number,
   y0: number,
@@ -50,10 +74,10 @@ export function drawTiles(
       const sy = (y - y0) * px;
       if (!solid(x, y)) {
         // Back wall: dark masonry courses, offset every other row, so light has something to fall on.
-        g.rect(sx, sy, px, px).fill(shade(BACK, Math.round((hash(x, y, 7) - 0.5) * 8)));
+        rect(g, sx, sy, px, px, shade(BACK, Math.round((hash(x, y, 7) - 0.5) * 8)));
         const off = y % 2 === 0 ? 0 : px / 2;
-        g.rect(sx, sy, px, 1).fill(0x12161c);
-        g.rect(sx + ((off + px / 4) % px), sy, 1, px).fill(0x12161c);
+        rect(g, sx, sy, px, 1, 0x12161c);
+        rect(g, sx + ((off + px / 4) % px), sy, 1, px, 0x12161c);
         continue;
       }
       const exposed =
@@ -67,32 +91,35 @@ export function drawTiles(
         !solid(x + 1, y + 1);
       // Deep rock (no open neighbour) is the same stone, darker: solid masses still read as solid.
       const base = shade(exposed ? STONE : DEEP, Math.round((hash(x, y, 2) - 0.5) * 22));
-      g.rect(sx, sy, px, px).fill(base);
+      rect(g, sx, sy, px, px, base);
       // Speckle: a few darker and lighter grains.
       for (let i = 0; i < 5; i++) {
         const gx = sx + hash(x, y, 10 + i) * (px - 2);
         const gy = sy + hash(x, y, 20 + i) * (px - 2);
-        g.rect(gx, gy, 2, 2).fill(shade(base, i % 2 === 0 ? -16 : 12));
+        rect(g, gx, gy, 2, 2, shade(base, i % 2 === 0 ? -16 : 12));
       }
       // Bevels toward open air: lit top, shadowed bottom, softer sides.
-      if (!solid(x, y - 1)) g.rect(sx, sy, px, b).fill(shade(base, 28));
-      if (!solid(x, y + 1)) g.rect(sx, sy + px - b, px, b).fill(shade(base, -26));
-      if (!solid(x - 1, y)) g.rect(sx, sy, b, px).fill(shade(base, 10));
-      if (!solid(x + 1, y)) g.rect(sx + px - b, sy, b, px).fill(shade(base, -18));
+      if (!solid(x, y - 1)) rect(g, sx, sy, px, b, shade(base, 28));
+      if (!solid(x, y + 1)) rect(g, sx, sy + px - b, px, b, shade(base, -26));
+      if (!solid(x - 1, y)) rect(g, sx, sy, b, px, shade(base, 10));
+      if (!solid(x + 1, y)) rect(g, sx + px - b, sy, b, px, shade(base, -18));
       // Mortar lines between blocks.
-      g.rect(sx, sy + px - 1, px, 1).fill(shade(base, -34));
-      g.rect(sx + px - 1, sy, 1, px).fill(shade(base, -30));
+      rect(g, sx, sy + px - 1, px, 1, shade(base, -34));
+      rect(g, sx + px - 1, sy, 1, px, shade(base, -30));
       // A hairline crack on about a third of the blocks.
       if (hash(x, y, 3) < 0.35) {
         let cx = sx + (0.2 + 0.6 * hash(x, y, 4)) * px;
         let cy = sy + 1;
+        g.beginPath();
         g.moveTo(cx, cy);
         for (let k = 0; k < 3; k++) {
           cx += (hash(x, y, 30 + k) - 0.5) * px * 0.5;
           cy += px * (0.15 + 0.2 * hash(x, y, 40 + k));
           g.lineTo(Math.max(sx, Math.min(sx + px, cx)), Math.min(sy + px, cy));
         }
-        g.stroke({ width: 1, color: shade(base, -40), alpha: 0.9 });
+        g.lineWidth = 1;
+        g.strokeStyle = css(shade(base, -40));
+        g.stroke();
       }
     }
   }
@@ -101,7 +128,7 @@ export function drawTiles(
 }
 
 function drawLadders(
-  g: Graphics,
+  g: Canvas2D,
   level: Level,
   x0: number,
   y0: number,
@@ -116,20 +143,22 @@ function drawLadders(
     const w = l.width * px;
     const h = l.height * px;
     const rail = Math.max(2, px * 0.1);
-    g.rect(lx + w * 0.18, ly, rail, h).fill(0x4a3a2a);
-    g.rect(lx + w * 0.82 - rail, ly, rail, h).fill(0x4a3a2a);
+    rect(g, lx + w * 0.18, ly, rail, h, 0x4a3a2a);
+    rect(g, lx + w * 0.82 - rail, ly, rail, h, 0x4a3a2a);
     for (let ry = ly + px * 0.3; ry < ly + h; ry += px * 0.45)
-      g.rect(lx + w * 0.18, ry, w * 0.64, rail * 0.8).fill(0x5a4632);
+      rect(g, lx + w * 0.18, ry, w * 0.64, rail * 0.8, 0x5a4632);
   }
 }
 
-function drawExit(g: Graphics, level: Level, x0: number, y0: number, px: number): void {
+function drawExit(g: Canvas2D, level: Level, x0: number, y0: number, px: number): void {
   const e = level.exit;
   const ex = (e.x - x0) * px;
   const ey = (e.y - y0) * px;
   const w = e.width * px;
   const h = e.height * px;
-  g.rect(ex + w * 0.15, ey, w * 0.7, h).fill(0x0a140e);
-  g.rect(ex + w * 0.15, ey, w * 0.7, h).stroke({ width: Math.max(2, px * 0.12), color: 0x2f6a46 });
-  g.rect(ex + w * 0.6, ey + h * 0.55, px * 0.12, px * 0.12).fill(0x6fd39a);
+  rect(g, ex + w * 0.15, ey, w * 0.7, h, 0x0a140e);
+  g.lineWidth = Math.max(2, px * 0.12);
+  g.strokeStyle = css(0x2f6a46);
+  g.strokeRect(ex + w * 0.15, ey, w * 0.7, h);
+  rect(g, ex + w * 0.6, ey + h * 0.55, px * 0.12, px * 0.12, 0x6fd39a);
 }
