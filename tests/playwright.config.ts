@@ -23,7 +23,9 @@ export default defineConfig({
   },
   projects: [{ name: 'chromium', use: { browserName: 'chromium' } }],
   webServer: {
-    command: `npx vite preview --port ${port} --strictPort`,
+    // --bypass-lock: Vite 8 refuses to start a preview while another (a second checkout, or one still shutting
+    // down) holds its lock; each run here has its own port, so the lock only gets in the way.
+    command: `npx vite preview --port ${port} --strictPort --bypass-lock`,
     cwd: '..',
     url: `http://localhost:${port}`,
     reuseExistingServer: !process.env.CI,
