@@ -16,7 +16,9 @@ export default async function (report: Report): Promise<void> {
   const { rigWorld, DT, FLOOR } = await import('../src/player/rig/__tests__/rigWorld.ts');
   const { createPlayerFrame } = await import('../src/player/PlayerFrame.ts');
   const w = rigWorld(undefined, 11);
-  const frames: ReturnType<typeof createPlayerFrame>[] = [];
+  // Frames are recorded as numbers and replayed into one PlayerFrame updated in place, as the game does.
+  const F = 10;
+  const tape: number[] = [];
   const record = (n: number, moveX: number, jump = false): void => {
     w.input.moveX = moveX;
     w.input.jumpPressed = jump;
@@ -28,15 +30,18 @@ export default async function (report: Report): Promise<void> {
       w.player.afterStep();
       const f = w.player.frame;
       w.player.setAim(f.position.x + (moveX < 0 ? -4 : 4), f.position.y - 1);
-      const copy = createPlayerFrame();
-      Object.assign(copy, {
-        ...f,
-        position: { ...f.position },
-        previous: { ...f.previous },
-        velocity: { ...f.velocity },
-        aim: { ...f.aim },
-      });
-      frames.push(copy);
+      tape.push(
+        f.position.x,
+        f.position.y,
+        f.velocity.x,
+        f.velocity.y,
+        f.aim.x,
+        f.aim.y,
+        f.facing,
+        f.grounded ? 1 : 0,
+        f.onLadder ? 1 : 0,
+        f.airTime,
+      );
     }
   };
   w.player.teleport(3, FLOOR);
@@ -45,13 +50,27 @@ export default async function (report: Report): Promise<void> {
   record(40, 0);
   record(150, -1);
   record(60, 0, true);
+  const frames = tape.length / F;
+  const recorded = Float64Array.from(tape);
+  const live = createPlayerFrame();
+  live.feetOffset = w.player.frame.feetOffset;
   const rig = w.rig;
   const call = (i: number): void => {
-    const f = frames[i % frames.length]!;
-    rig.update(f, f.position, DT);
+    const k = (i % frames) * F;
+    live.position.x = recorded[k]!;
+    live.position.y = recorded[k + 1]!;
+    live.velocity.x = recorded[k + 2]!;
+    live.velocity.y = recorded[k + 3]!;
+    live.aim.x = recorded[k + 4]!;
+    live.aim.y = recorded[k + 5]!;
+    live.facing = recorded[k + 6]! < 0 ? -1 : 1;
+    live.grounded = recorded[k + 7] === 1;
+    live.onLadder = recorded[k + 8] === 1;
+    live.airTime = recorded[k + 9]!;
+    rig.update(live, live.position, DT);
   };
   report.add(
-    `rig/player update (4 limbs, walk/stop/turn/jump, ${frames.length} frames)`,
+    `rig/player update (4 limbs, walk/stop/turn/jump, ${frames} frames)`,
     'us/update',
     time(call, { unit: 'us', runs: 31 }),
     {
