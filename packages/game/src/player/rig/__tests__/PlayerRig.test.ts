@@ -256,4 +256,25 @@ describe('PlayerRig climbing and falling', () => {
     run(30);
     expect(steps).toBe(0);
   });
+
+  it('at a ledge a foot with no ground ahead falls back (stand, then dangle), and the body lands on the floor below', () => {
+    const { rig, player, input, run } = rigWorld();
+    player.teleport(6.5, 4); // on the ledge (y = 4, solid to x = 8), past the ladder's hole
+    run(20);
+    expect(Math.abs(rig.soles[0].y - 4)).toBeLessThan(0.005);
+    const fallbacks: string[] = [];
+    rig.director.onFallback.add((e) => {
+      if (e.target.index <= 1) fallbacks.push(`${e.from}→${e.to}`);
+    });
+    input.moveX = 1;
+    let fell = false;
+    run(90, () => {
+      if (rig.state === 'fall') fell = true;
+      if (player.frame.position.x > 10) input.moveX = 0;
+    });
+    expect(fallbacks).toContain('default→stand');
+    expect(fell).toBe(true);
+    expect(player.frame.grounded).toBe(true);
+    for (const i of [0, 1] as const) expect(Math.abs(rig.soles[i].y - FLOOR)).toBeLessThan(0.005);
+  });
 });
