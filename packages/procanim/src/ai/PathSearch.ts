@@ -54,6 +54,8 @@ export interface PathOptions {
 }
 
 const SQRT2 = Math.SQRT2;
+/** Shared default, so a call without options allocates nothing. @internal */
+export const DEFAULT_PATH_OPTIONS: Readonly<PathOptions> = Object.freeze({});
 const HEURISTICS: readonly Heuristic[] = ['octile', 'manhattan', 'euclidean', 'none'];
 
 /**
@@ -108,7 +110,13 @@ export class PathSearch {
    * either cell is blocked, off the grid, or the two lie in different connected components.
    * @throws RangeError for invalid options (a programming error, caught on the first call).
    */
-  start(sx: number, sy: number, gx: number, gy: number, options: PathOptions = {}): SearchStatus {
+  start(
+    sx: number,
+    sy: number,
+    gx: number,
+    gy: number,
+    options: PathOptions = DEFAULT_PATH_OPTIONS,
+  ): SearchStatus {
     const connectivity = options.connectivity ?? 8;
     if (connectivity !== 4 && connectivity !== 8)
       throw new RangeError(`PathSearch: connectivity must be 4 or 8, got ${String(connectivity)}`);

@@ -4,7 +4,7 @@
 import type { Vec2Like } from '../math/Vec2';
 import type { Grid } from './Grid';
 import { GridPath } from './GridPath';
-import { type PathOptions, PathSearch } from './PathSearch';
+import { DEFAULT_PATH_OPTIONS, type PathOptions, PathSearch } from './PathSearch';
 
 /** One search object per grid, made on first use, so one-call searches allocate no arrays. @internal */
 const searches = new WeakMap<Grid, PathSearch>();
@@ -23,7 +23,7 @@ export function findPath(
   grid: Grid,
   start: Vec2Like,
   goal: Vec2Like,
-  options: PathOptions = {},
+  options: PathOptions = DEFAULT_PATH_OPTIONS,
   out: GridPath = new GridPath(),
 ): GridPath {
   let search = searches.get(grid);
