@@ -54,8 +54,9 @@ export interface PlayerRigDef<H = unknown> {
 
 /** A body that moves farther than this in one update was teleported: the limbs are placed, not stepped, m. */
 const TELEPORT = 1.5;
-/** Airborne for less than this keeps the walking rule (small hops, seams), s. */
+/** Airborne for less than this keeps the walking rule (small hops, seams), s, unless rising faster than JUMP_SPEED. */
 const FALL_DELAY = 0.06;
+const JUMP_SPEED = 2;
 /** Bob: the pelvis drops at once to keep planted feet in reach, and rises back at this rate, 1/s. */
 const BOB_RISE = 25;
 /** Planted feet in reach of hips lowered to this share of the leg. */
@@ -194,7 +195,7 @@ export class PlayerRig<H = unknown> {
 
     const state: RigState = frame.onLadder
       ? 'climb'
-      : frame.grounded || frame.airTime < FALL_DELAY
+      : frame.grounded || (frame.airTime < FALL_DELAY && !(pose.velocity.y < -JUMP_SPEED))
         ? 'default'
         : 'fall';
     const jumped = !(Math.abs(at.x - this.last.x) <= TELEPORT && Math.abs(at.y - this.last.y) <= TELEPORT);
@@ -267,7 +268,7 @@ export class PlayerRig<H = unknown> {
         }
       }
     const landing = state === 'default' && this.director.state === 'fall';
-    this.director.setState(state, landing ? 0.08 : 0.15);
+    this.director.setState(state, landing ? 0.08 : state === 'fall' ? 0.05 : 0.15);
     // Landing: both feet go straight to the ground under them (the blend eases them in) rather than stepping.
     if (landing) for (let i = LEG_NEAR; i <= LEG_FAR; i++) this.groundUnder(targets[i]!, false);
   }

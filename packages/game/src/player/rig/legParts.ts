@@ -177,13 +177,19 @@ export function dangleSelector(pose: RigPose): (t: Target) => boolean {
 }
 
 /**
- * A damped spring toward the dangling point. A limb that was mid-step when it fell back finishes the step it
- * started (its `currentTarget` is kept until it lands), so the gait is never held by a foot stuck in the air.
+ * A damped spring toward the dangling point, in the body's frame: the foot is first carried along with the body
+ * (so a jump does not leave the legs reaching back to the floor), then the spring pulls it to the dangling
+ * point. A limb that was mid-step when it fell back finishes the step it started (its `currentTarget` is kept
+ * until it lands), so the gait is never held by a foot stuck in the air.
  */
-export function dangleTransition(): Transition {
-  const follow = spring({ frequency: 5, damping: 0.75 });
+export function dangleTransition(pose: RigPose): Transition {
+  const follow = spring({ frequency: 8, damping: 0.8 });
   return (t, dt) => {
-    if (!t.stepping) copy(t.currentTarget, t.nextTarget);
+    if (!t.stepping) {
+      copy(t.currentTarget, t.nextTarget);
+      t.solverTarget.x += pose.velocity.x * dt;
+      t.solverTarget.y += pose.velocity.y * dt;
+    }
     follow(t, dt);
   };
 }

@@ -112,7 +112,7 @@ export function createRigDirector<H>(
     .addRule('fall', {
       targetSelector: byLimb(dangleSelector(pose), grip),
       updateCondition: never,
-      transition: byLimbTransition(dangleTransition(), holdGrip),
+      transition: byLimbTransition(dangleTransition(pose), holdGrip),
     })
     .addFallback('climb', 'default')
     .addFallback('default', 'stand')
