@@ -81,8 +81,14 @@ export class Chain {
 
   /** @internal CCD solves since lengths were last re-placed exactly (0..15). */
   ccdSolves = 0;
-  /** @internal 1 / (2·l₀·l₁), for the two-bone law of cosines. */
+  /** @internal 1 / (2·l₀·l₁), (l₀ − l₁)², reach² and (10⁻⁴·reach)², for the two-bone solve. */
   readonly invTwoAb: number;
+  /** @internal */
+  readonly innerSq: number;
+  /** @internal */
+  readonly reachSq: number;
+  /** @internal */
+  readonly smallSq: number;
   /** @internal The base angle itself (read by solvers without the getter). */
   base = 0;
 
@@ -128,6 +134,11 @@ export class Chain {
     for (let i = 0; i < n; i++) reach += this.lengths[i]!;
     this.reach = reach;
     this.invTwoAb = n >= 2 ? 1 / (2 * this.lengths[0]! * this.lengths[1]!) : 0;
+    const diff = n >= 2 ? this.lengths[0]! - this.lengths[1]! : 0;
+    this.innerSq = diff * diff;
+    this.reachSq = reach * reach;
+    // Below 10⁻⁴ of the reach the two-bone fast path hands over to the general one (see solveTwoBone).
+    this.smallSq = reach * reach * 1e-8;
     this.limitMin = new Float64Array(n).fill(Number.NEGATIVE_INFINITY);
     this.limitMax = new Float64Array(n).fill(Number.POSITIVE_INFINITY);
     this.limited = new Uint8Array(n);

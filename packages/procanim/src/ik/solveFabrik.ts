@@ -82,6 +82,7 @@ export function solveFabrik(
     if (rx * rx + ry * ry >= straight * straight && pointAtOutOfReach(chain)) {
       iterations = 1;
     } else {
+      let lastSq = ex * ex + ey * ey;
       while (iterations < maxIterations) {
         iterations++;
         forwardPass(chain);
@@ -95,7 +96,16 @@ export function solveFabrik(
         turnToward(chain, 0);
         ex = xs[n]! - tx;
         ey = ys[n]! - ty;
-        if (ex * ex + ey * ey <= tolSq) break;
+        const errSq = ex * ex + ey * ey;
+        if (errSq <= tolSq) break;
+        // A straight or flat-folded chain with the target on its line is a fixed point of FABRIK: every joint is
+        // pulled along the line and none can leave it. When an iteration gains nothing and the chain is on a
+        // line, curl it slightly (in the facing's sense, so mirrored chains curl the mirrored way) and go on.
+        if (errSq > lastSq * 0.9999 && isFlat(chain)) {
+          curl(chain);
+          if (chain.hasLimits) applyLimits(chain);
+        }
+        lastSq = errSq;
       }
     }
   }
@@ -199,5 +209,40 @@ function backwardPass(chain: Chain): void {
     ys[i + 1] = py;
     ux = dx;
     uy = dy;
+  }
+}
+
+/** Whether every bone is parallel or antiparallel to the one before it (|sin| below 10⁻⁶). */
+function isFlat(chain: Chain): boolean {
+  const xs = chain.xs;
+  const ys = chain.ys;
+  for (let i = 1; i < chain.boneCount; i++) {
+    const ax = xs[i]! - xs[i - 1]!;
+    const ay = ys[i]! - ys[i - 1]!;
+    const bx = xs[i + 1]! - xs[i]!;
+    const by = ys[i + 1]! - ys[i]!;
+    const c = ax * by - ay * bx;
+    if (c * c > 1e-12 * (ax * ax + ay * ay) * (bx * bx + by * by)) return false;
+  }
+  return true;
+}
+
+/** Turns every joint after the first by 0.1 rad (× the facing's sign), carrying the rest of the chain. */
+function curl(chain: Chain): void {
+  const xs = chain.xs;
+  const ys = chain.ys;
+  const n = chain.boneCount;
+  // cos 0.1 and sin 0.1.
+  const c = 0.9950041652780258;
+  const s = chain.side * 0.09983341664682815;
+  for (let i = 1; i < n; i++) {
+    const jx = xs[i]!;
+    const jy = ys[i]!;
+    for (let k = i + 1; k <= n; k++) {
+      const rx = xs[k]! - jx;
+      const ry = ys[k]! - jy;
+      xs[k] = jx + rx * c - ry * s;
+      ys[k] = jy + rx * s + ry * c;
+    }
   }
 }

@@ -78,6 +78,41 @@ export function solveTwoBone(
   let ux = tx - x0;
   let uy = ty - y0;
   const d2 = ux * ux + uy * uy;
+  const soft = options?.softness;
+  if (
+    weight === 1 &&
+    !chain.hasLimits &&
+    (soft === undefined || !(soft > 0)) &&
+    d2 < chain.reachSq &&
+    d2 > chain.innerSq &&
+    d2 > chain.smallSq
+  ) {
+    // The common case, a free limb and a target within reach: the same law of cosines on d² itself, and bone 0
+    // as r·e/(|r||e|) with |r||e| = d², so one square root and one division in all (the general path below
+    // needs d itself for softness, clamping and limits).
+    const invAb2 = chain.invTwoAb;
+    const onePlus = (d2 - chain.innerSq) * invAb2;
+    const oneMinus = (chain.reachSq - d2) * invAb2;
+    const c = (onePlus - oneMinus) * 0.5;
+    const s = -sigma * Math.sqrt(onePlus * oneMinus);
+    const ex = a + b * c;
+    const ey = b * s;
+    const k = 1 / d2;
+    const dx = (ux * ex + uy * ey) * k;
+    const dy = (uy * ex - ux * ey) * k;
+    const x1 = x0 + a * dx;
+    const y1 = y0 + a * dy;
+    xs[1] = x1;
+    ys[1] = y1;
+    xs[2] = x1 + b * (dx * c - dy * s);
+    ys[2] = y1 + b * (dy * c + dx * s);
+    // The effector is on the target by construction (to rounding).
+    out.solved = true;
+    out.reached = true;
+    out.error = 0;
+    out.iterations = 1;
+    return out;
+  }
   const dTarget = Math.sqrt(d2);
   let d = dTarget;
   let invD = 0;
@@ -95,7 +130,6 @@ export function solveTwoBone(
     uy = l2 > TINY_SQ ? uy / l : chain.baseSin;
   }
   const reach = a + b;
-  const soft = options?.softness;
   if (soft !== undefined && soft > 0) {
     // Soft IK: past d₀ = reach − s the distance follows d₀ + s·(1 − e^(−(d − d₀)/s)), approaching reach
     // smoothly instead of hitting it with a kink.

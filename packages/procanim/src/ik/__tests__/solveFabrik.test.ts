@@ -57,6 +57,17 @@ describe('solveFabrik', () => {
     expect(worst).toBeLessThanOrEqual(3);
   });
 
+  it('escapes the straight-chain trap: a target on the line of a straight chain', () => {
+    for (const side of [false, true]) {
+      const c = new Chain({ root, lengths: [1, 1, 1, 1], mirrored: side });
+      // Straight along the base (mirrored: along −x), target half way along that line.
+      const r = solveFabrik(c, { x: side ? -2 : 2, y: 0 }, { iterations: 50 });
+      expect(r.reached).toBe(true);
+    }
+    const folded = new Chain({ root, lengths: [1, 1, 1], restAngles: [0, Math.PI, Math.PI] });
+    expect(solveFabrik(folded, { x: 0.5, y: 0 }, { iterations: 50 }).reached).toBe(true);
+  });
+
   it('does not move a chain whose effector is already on the target', () => {
     const c = new Chain({ root, lengths: [1, 1, 1], restAngles: [0.2, 0.4, -0.3] });
     const target = c.effector();
