@@ -20,7 +20,6 @@ import {
   dangleSelector,
   dangleTransition,
   rollSpread,
-  stepDuration,
   walkCondition,
   walkSelector,
   walkTransition,
@@ -121,9 +120,9 @@ export function createRigDirector<H>(
     .alternate([LEG_NEAR, ARM_FAR], [LEG_FAR, ARM_NEAR]);
   director.onLifted.add((e) => {
     const t = e.target;
-    const vx = pose.velocity.x;
-    // The step's duration is fixed when it begins; each leg's next landing point gets a new random spread.
-    pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP : stepDuration(vx < 0 ? -vx : vx);
+    // The step's duration is fixed when it begins (this frame's, see updateGait); each leg's next landing point
+    // gets a new random spread.
+    pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP : pose.walkStep;
     if (t.index <= LEG_FAR) rollSpread(pose, t.index, random);
   });
   return director;
