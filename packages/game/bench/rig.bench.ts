@@ -1,7 +1,9 @@
 /**
  * The player rig's update (`PlayerRig.update`: state, bob, torso, grips, the motion director's cycle for four
  * limbs with their ground rays, and four two-bone solves) over a recorded walk in a planck room: walk right,
- * stop, turn, walk left, jump. Physics is recorded first and not timed. Also bytes allocated per update.
+ * stop, turn, walk left, jump. Physics is recorded first and not timed. Also bytes allocated per update: it varies
+ * from run to run with V8's inlining (4 to 205 bytes measured over this replay; standing still 0 to 2), spread
+ * over many small sites in the rig and the library (double arguments and results of calls V8 did not inline).
  */
 import { register } from 'node:module';
 import type { Report } from '../../procanim/bench/harness.ts';
