@@ -26,9 +26,10 @@ export interface CcdOptions extends IterativeIkOptions {
 
 /**
  * Solves any chain toward `target` with CCD. Starts from the current pose, stops as soon as the effector is
- * within `tolerance` (also mid-iteration), and points the chain straight at targets beyond its reach. A target
- * at rest that was reached is not touched again, so a settled chain does not jitter. A NaN or infinite target
- * leaves the pose unchanged and returns `solved: false`. Allocates nothing.
+ * within `tolerance` (also mid-iteration), and points a free chain straight at a target beyond its reach (a
+ * limited one as straight as its limits allow, then iterates on). No step moves the effector away from the
+ * target, and a target at rest that was reached is not touched again, so a settled chain does not jitter. A
+ * NaN or infinite target leaves the pose unchanged and returns `solved: false`. Allocates nothing.
  *
  * @example
  * const tentacle = new Chain({ root: { x: 0, y: 0 }, lengths: [0.5, 0.5, 0.5, 0.5, 0.5] });

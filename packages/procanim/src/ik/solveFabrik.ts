@@ -23,9 +23,10 @@ export interface FabrikOptions extends IterativeIkOptions {}
 
 /**
  * Solves any chain toward `target` with FABRIK. Starts from the current pose (a warm start from the last
- * frame converges in one to three iterations), stops early within `tolerance`, and points the chain straight
- * at targets beyond its reach. A NaN or infinite target leaves the pose unchanged and returns
- * `solved: false`. Allocates nothing.
+ * frame converges in one to three iterations), stops early within `tolerance`, and points a free chain
+ * straight at a target beyond its reach (a limited one as straight as its limits allow, then iterates on). A
+ * straight chain with the target on its own line, FABRIK's fixed point, is curled out of it. A NaN or
+ * infinite target leaves the pose unchanged and returns `solved: false`. Allocates nothing.
  *
  * @example
  * const tail = new Chain({ root: { x: 0, y: 0 }, lengths: [1, 1, 1, 1], limits: [null, ...Array(3).fill({ min: -0.8, max: 0.8 })] });
