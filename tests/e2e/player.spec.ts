@@ -33,7 +33,8 @@ test.describe('the player', () => {
     await page.waitForFunction(() => !window.__game!.grounded);
     await page.waitForFunction((y) => window.__game!.player.feetY < y - 1.5, start.player.feetY);
     await page.keyboard.up('Space');
-    await page.waitForFunction(() => window.__game!.grounded);
+    // The foot rays report ground a few centimetres before contact; landed means grounded and at rest.
+    await page.waitForFunction(() => window.__game!.grounded && Math.abs(window.__game!.player.vy) < 1e-3);
     const end = await game(page);
     // Landed on the same floor, feet at its surface (no floating, no sinking).
     expect(Math.abs(end.player.feetY - start.player.feetY)).toBeLessThan(0.02);
