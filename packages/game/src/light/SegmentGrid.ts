@@ -124,14 +124,19 @@ export class SegmentGrid {
       this.stamp = 1;
     }
     const stamp = this.stamp;
-    const cx0 = this.col(x0);
-    const cx1 = this.col(x1);
-    const cy0 = this.row(y0);
-    const cy1 = this.row(y1);
+    // The cells are worked out here rather than through col()/row(): when V8's inlining budget runs out before
+    // those calls (it did in the visibility polygon's broad phase), each double argument is boxed, 16 bytes.
+    const cols = this.cols;
+    const rows = this.rows;
+    const size = this.cellSize;
+    const cx0 = Math.min(cols - 1, Math.max(0, Math.floor((x0 - this.minX) / size)));
+    const cx1 = Math.min(cols - 1, Math.max(0, Math.floor((x1 - this.minX) / size)));
+    const cy0 = Math.min(rows - 1, Math.max(0, Math.floor((y0 - this.minY) / size)));
+    const cy1 = Math.min(rows - 1, Math.max(0, Math.floor((y1 - this.minY) / size)));
     let n = 0;
     for (let y = cy0; y <= cy1; y++) {
       for (let x = cx0; x <= cx1; x++) {
-        const cell = y * this.cols + x;
+        const cell = y * cols + x;
         for (let k = this.cellStart[cell]!, end = this.cellStart[cell + 1]!; k < end; k++) {
           const i = this.items[k]!;
           if (this.stamps[i] === stamp) continue;

@@ -131,8 +131,7 @@ export class VisibilityPolygon {
    * `range` from the origin. With `halfWidth ≥ π` the boundary closes on itself.
    *
    * Never throws: non-finite input, `range ≤ 0` or `halfWidth ≤ 0` give 0 vertices; a too-short `out` cuts the
-   * boundary short at `out.length / 2` vertices. Creates no arrays or objects (the bench still measures about
-   * 32 bytes a call: two numbers V8 boxes in the optimised broad-phase loop).
+   * boundary short at `out.length / 2` vertices. Allocates nothing (the bench measures under 1 byte a call).
    *
    * @param out receives `x, y` pairs (metres).
    * @param cone the light: origin, axis, half-width, range.
