@@ -251,7 +251,8 @@ export class PlayerRig<H = unknown> {
       const need = t.goal.y - Math.sqrt(reach * reach - dx * dx) - rest;
       if (need > drop) drop = need;
     }
-    if (drop > MAX_BOB) drop = MAX_BOB;
+    // Math.min, not `if (drop > MAX_BOB) drop = MAX_BOB`: a branch yielding the imported number makes V8 box drop.
+    drop = Math.min(drop, MAX_BOB);
     this.bob = drop >= this.bob ? drop : this.bob + (drop - this.bob) * (1 - Math.exp(-BOB_RISE * dt));
   }
 

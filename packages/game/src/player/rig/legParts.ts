@@ -41,26 +41,24 @@ const RAY_BELOW = 1.3 * (THIGH + SHIN);
 /** A surface counts as ground when its normal points up this much (y down: normal.y ≤ −this). */
 const GROUND_NORMAL = 0.6;
 
-/** Seconds a step lasts at horizontal speed `speed` (m/s, ≥ 0). */
-export function stepDuration(speed: number): number {
-  if (!(speed > MIN_WALK_SPEED)) return MAX_STEP;
-  const d = (AIR_SHARE * (LAND_AHEAD + LIFT_BEHIND)) / ((1 - AIR_SHARE) * speed);
-  return d < MIN_STEP ? MIN_STEP : Math.min(d, MAX_STEP);
-}
-
-/** Foot travel per step at `speed`, m: the distance the next target must be from the current one to step. */
-export function strideLength(speed: number): number {
-  if (!(speed > MIN_WALK_SPEED)) return RESTANCE;
-  return LAND_AHEAD + LIFT_BEHIND + speed * stepDuration(speed);
-}
-
-/** Writes the speed, step duration and stride of this frame into `pose` (once per frame, not per leg). */
+/**
+ * Writes the speed, step duration and stride of this frame into `pose` (once per frame, not per leg): a step lasts
+ * D = 0.45·T / v clamped to [0.08, 0.25] s at speed v (standing: the longest), and the stride is
+ * T = LAND_AHEAD + LIFT_BEHIND + v·D (standing: RESTANCE).
+ */
 export function updateGait(pose: RigPose): void {
   const vx = pose.velocity.x;
   const speed = vx < 0 ? -vx : vx;
   pose.speed = speed;
-  pose.walkStep = stepDuration(speed);
-  pose.stride = strideLength(speed);
+  // Written into the pose here, not returned by helpers: a double returned from a call V8 does not inline is boxed.
+  if (!(speed > MIN_WALK_SPEED)) {
+    pose.walkStep = MAX_STEP;
+    pose.stride = RESTANCE;
+    return;
+  }
+  const d = (AIR_SHARE * (LAND_AHEAD + LIFT_BEHIND)) / ((1 - AIR_SHARE) * speed);
+  pose.walkStep = d < MIN_STEP ? MIN_STEP : Math.min(d, MAX_STEP);
+  pose.stride = LAND_AHEAD + LIFT_BEHIND + speed * pose.walkStep;
 }
 
 /** Draws the random offset of leg `index`'s next landing point. */
@@ -131,7 +129,8 @@ export function walkSelector<H>(def: LegPartsDef<H>, stance = false): (t: Target
  */
 export function walkCondition(pose: RigPose, stance = false): (t: Target) => boolean {
   return (t) => {
-    const limit = stance ? RESTANCE : pose.stride;
+    // Not `stance ? RESTANCE : pose.stride`: a branch between the exported number and a field makes V8 box the field.
+    const limit = stance ? RESTANCE + 0 : pose.stride;
     const dx = t.nextTarget.x - t.currentTarget.x;
     const dy = t.nextTarget.y - t.currentTarget.y;
     return dx * dx + dy * dy > limit * limit;

@@ -122,7 +122,8 @@ export function createRigDirector<H>(
     const t = e.target;
     // The step's duration is fixed when it begins (this frame's, see updateGait); each leg's next landing point
     // gets a new random spread.
-    pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP : pose.walkStep;
+    // `CLIMB_STEP + 0`: a branch between the imported number and a field makes V8 box the field.
+    pose.stepDuration[t.index] = t.memory === CONTACT_RUNG ? CLIMB_STEP + 0 : pose.walkStep;
     if (t.index <= LEG_FAR) rollSpread(pose, t.index, random);
   });
   return director;
