@@ -143,10 +143,11 @@ export class MotionDirector {
     const from = this.current;
     this.current = s;
     for (const t of this.targets) {
-      // The old pose is kept relative to the limb's attachment, so it rides along with a moving body.
-      t.anchorPosition(t.blendFrom);
-      t.blendFrom.x = t.goal.x - t.blendFrom.x;
-      t.blendFrom.y = t.goal.y - t.blendFrom.y;
+      // The old pose is kept relative to the limb's attachment (Target.anchorPosition, written out as in
+      // output()), so it rides along with a moving body.
+      const a = t.anchor;
+      t.blendFrom.x = t.goal.x - (a ? a.x : t.body.position.x + t.offset.x);
+      t.blendFrom.y = t.goal.y - (a ? a.y : t.body.position.y + t.offset.y);
       t.blendTime = 0;
       t.blendDuration = blendTime;
       t.selectTimer = 0;
@@ -304,10 +305,11 @@ export class MotionDirector {
       t.blendTime += dt;
       const u = t.blendTime >= t.blendDuration ? 1 : t.blendTime / t.blendDuration;
       const w = u * u * (3 - 2 * u);
-      // goal = lerp(attachment + old offset, solverTarget, w)
-      t.anchorPosition(goal);
-      const fx = goal.x + t.blendFrom.x;
-      const fy = goal.y + t.blendFrom.y;
+      // goal = lerp(attachment + old offset, solverTarget, w); the attachment as Target.anchorPosition gives it,
+      // written out: run only while blending, that call stays unoptimised, and V8 then boxes each double it reads.
+      const a = t.anchor;
+      const fx = (a ? a.x : t.body.position.x + t.offset.x) + t.blendFrom.x;
+      const fy = (a ? a.y : t.body.position.y + t.offset.y) + t.blendFrom.y;
       goal.x = fx + (t.solverTarget.x - fx) * w;
       goal.y = fy + (t.solverTarget.y - fy) * w;
       if (u >= 1) t.blendDuration = 0;

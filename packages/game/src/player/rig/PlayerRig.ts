@@ -183,11 +183,11 @@ export class PlayerRig<H = unknown> {
     pose.velocity.x = Number.isFinite(v.x) ? v.x : 0;
     pose.velocity.y = Number.isFinite(v.y) ? v.y : 0;
     const facing = frame.facing < 0 ? -1 : 1;
-    if (facing !== pose.facing) {
-      pose.facing = facing;
-      for (const c of this.legs) c.setMirrored(facing < 0);
-      for (const c of this.arms) c.setMirrored(facing < 0);
-    }
+    pose.facing = facing;
+    // Every frame (a no-op unless the facing changed), so that V8 optimises setMirrored: called only on a turn it
+    // stays in the interpreter, which boxes every double it computes (~170 bytes a turn).
+    for (const c of this.legs) c.setMirrored(facing < 0);
+    for (const c of this.arms) c.setMirrored(facing < 0);
     const soleY = at.y + frame.feetOffset;
     if (!frame.onLadder) pose.ladder = undefined;
     else if (!onLadder(pose.ladder, at.x, soleY))
@@ -216,7 +216,7 @@ export class PlayerRig<H = unknown> {
     turnHead(this.torso, pose, state === 'climb', dt, !this.started);
     placeGrips(pose);
 
-    if (state !== this.director.state) this.enter(state);
+    this.enter(state);
     if (jumped || !this.started) this.placeLimbs();
     this.started = true;
     this.director.body.position.x = at.x;
@@ -256,10 +256,16 @@ export class PlayerRig<H = unknown> {
     this.bob = drop >= this.bob ? drop : this.bob + (drop - this.bob) * (1 - Math.exp(-BOB_RISE * dt));
   }
 
+  /**
+   * Switches the director to `state` if it is in another. Called every frame, and so is `setState` (a no-op for
+   * the current state), so that V8 optimises them: run only on a state change, they would stay in the
+   * interpreter, which boxes every double it touches (a few hundred bytes a change).
+   */
   private enter(state: RigState): void {
     const targets = this.director.targets;
+    const from = this.director.state;
     // Leaving the ground ends any step where the foot is (it lands there at once, outside the footstep events).
-    if (state !== 'default')
+    if (state !== from && state !== 'default')
       for (let i = LEG_NEAR; i <= LEG_FAR; i++) {
         const t = targets[i]!;
         if (t.stepping) {
@@ -268,7 +274,7 @@ export class PlayerRig<H = unknown> {
           t.currentTarget.y = t.solverTarget.y;
         }
       }
-    const landing = state === 'default' && this.director.state === 'fall';
+    const landing = state === 'default' && from === 'fall';
     this.director.setState(state, landing ? 0.08 : state === 'fall' ? 0.05 : 0.15);
     // Landing: both feet go straight to the ground under them (the blend eases them in) rather than stepping.
     if (landing) for (let i = LEG_NEAR; i <= LEG_FAR; i++) this.groundUnder(targets[i]!, false);
