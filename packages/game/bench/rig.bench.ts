@@ -1,9 +1,9 @@
 /**
  * The player rig's update (`PlayerRig.update`: state, bob, torso, grips, the motion director's cycle for four
  * limbs with their ground rays, and four two-bone solves) over a recorded walk in a planck room: walk right,
- * stop, turn, walk left, jump. Physics is recorded first and not timed. Also bytes allocated per update: it varies
- * from run to run with V8's inlining (4 to 205 bytes measured over this replay; standing still 0 to 2), spread
- * over many small sites in the rig and the library (double arguments and results of calls V8 did not inline).
+ * stop, turn, walk left, jump. Physics is recorded first and not timed. Also bytes allocated per update, after
+ * the warm-up: about 3 over this replay, from the paths that run a few times a replay (the landing's ground rays,
+ * the replay's wrap-around teleport), which V8 never optimises.
  */
 import { register } from 'node:module';
 import type { Report } from '../../procanim/bench/harness.ts';
@@ -71,6 +71,9 @@ export default async function (report: Report): Promise<void> {
     live.airTime = recorded[k + 9]!;
     rig.update(live, live.position, DT);
   };
+  // Warm up over 50 replays first (~20k updates): without it the figures depended on how far V8's tier-up had got
+  // (medians 1.5-25 µs and 20-214 B between runs of the same code); after it they repeat to within a few percent.
+  for (let i = 0; i < frames * 50; i++) call(i);
   report.add(
     `rig/player update (4 limbs, walk/stop/turn/jump, ${frames} frames)`,
     'us/update',
