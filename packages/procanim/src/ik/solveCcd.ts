@@ -9,10 +9,10 @@
 import type { Vec2Like } from '../math/Vec2';
 import { savePose } from './blend';
 import type { Chain } from './Chain';
-import { type IterativeIkOptions, readOptions } from './IkOptions';
+import type { IterativeIkOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
 import { applyLimits, boundDirection, clampDirection, TINY_SQ } from './limits';
-import { finishSolve, pointAtOutOfReach, restoreLengths } from './solveSteps';
+import { beginSolve, finishSolve, pointAtOutOfReach, restoreLengths } from './solveSteps';
 
 /** Options of {@link solveCcd}. */
 export interface CcdOptions extends IterativeIkOptions {
@@ -42,17 +42,10 @@ export function solveCcd(
   options?: CcdOptions,
   out: IkResult = chain.result,
 ): IkResult {
-  const tx = target.x;
-  const ty = target.y;
-  if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
-    return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
-  }
-  let maxIterations = 10;
-  if (options === undefined) {
-    chain.weight = 1;
-    chain.tolerance = chain.reach * 1e-3;
-    chain.tolSq = chain.tolerance * chain.tolerance;
-  } else maxIterations = readOptions(chain, options, 10);
+  const maxIterations = beginSolve(chain, target, options);
+  if (maxIterations < 0) return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
+  const tx = chain.tx;
+  const ty = chain.ty;
   const weight = chain.weight;
   const tolerance = chain.tolerance;
   // Through the chain's field on both branches, so no local mixes a constant with a double (see two-bone).
@@ -63,8 +56,6 @@ export function solveCcd(
     else if (v !== undefined && v > 1) chain.velocity = 1;
   }
   const velocity = chain.velocity;
-  chain.tx = tx;
-  chain.ty = ty;
   if (weight === 0) {
     chain.weight = 1;
     return finishSolve(chain, 0, out);

@@ -12,11 +12,11 @@
 import type { Vec2Like } from '../math/Vec2';
 import { savePose } from './blend';
 import type { Chain } from './Chain';
-import { type IterativeIkOptions, readOptions } from './IkOptions';
+import type { IterativeIkOptions } from './IkOptions';
 import { type IkResult, writeResult } from './IkResult';
 import { applyLimits, clampDirection, TINY_SQ } from './limits';
 import { turnToward } from './solveCcd';
-import { finishSolve, pointAtOutOfReach } from './solveSteps';
+import { beginSolve, finishSolve, pointAtOutOfReach } from './solveSteps';
 
 /** Options of {@link solveFabrik}. */
 export interface FabrikOptions extends IterativeIkOptions {}
@@ -40,21 +40,12 @@ export function solveFabrik(
   options?: FabrikOptions,
   out: IkResult = chain.result,
 ): IkResult {
-  const tx = target.x;
-  const ty = target.y;
-  if (!Number.isFinite(tx) || !Number.isFinite(ty)) {
-    return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
-  }
-  let maxIterations = 10;
-  if (options === undefined) {
-    chain.weight = 1;
-    chain.tolerance = chain.reach * 1e-3;
-    chain.tolSq = chain.tolerance * chain.tolerance;
-  } else maxIterations = readOptions(chain, options, 10);
+  const maxIterations = beginSolve(chain, target, options);
+  if (maxIterations < 0) return writeResult(out, false, false, Number.POSITIVE_INFINITY, 0);
+  const tx = chain.tx;
+  const ty = chain.ty;
   const weight = chain.weight;
   const tolerance = chain.tolerance;
-  chain.tx = tx;
-  chain.ty = ty;
   chain.velocity = 1;
   if (weight === 0) {
     chain.weight = 1;

@@ -3,10 +3,31 @@
  * after rigid rotations, and finishing (weight blend, result). The target, velocity, weight and tolerance
  * travel in the chain's registers (see `Chain`), so no step boxes a number.
  */
+import type { Vec2Like } from '../math/Vec2';
 import { blendPose, savePose } from './blend';
 import type { Chain } from './Chain';
+import { type IterativeIkOptions, readOptions } from './IkOptions';
 import type { IkResult } from './IkResult';
 import { clampDirection, TINY_SQ } from './limits';
+
+/**
+ * @internal
+ * The start of an iterative solve: stores the target in the chain's registers and reads the options (omitted
+ * options inline, without a call). Returns the iteration cap, or −1 for a NaN or infinite target, in which
+ * case nothing has been touched.
+ */
+export function beginSolve(chain: Chain, target: Vec2Like, options: IterativeIkOptions | undefined): number {
+  const tx = target.x;
+  const ty = target.y;
+  if (!Number.isFinite(tx) || !Number.isFinite(ty)) return -1;
+  chain.tx = tx;
+  chain.ty = ty;
+  if (options !== undefined) return readOptions(chain, options, 10);
+  chain.weight = 1;
+  chain.tolerance = chain.reach * 1e-3;
+  chain.tolSq = chain.tolerance * chain.tolerance;
+  return 10;
+}
 
 /**
  * @internal
