@@ -183,14 +183,15 @@ export default function motionBench(report: Report): void {
   const hit = createRayHit();
   const from = { x: 0, y: 0 };
   const to = { x: 0, y: 0 };
-  const ours = time((i) => {
+  // Ray i of the 1024 through each caster; each closure is timed, then measured for allocation.
+  const castOurs = (i: number) => {
     const k = (i & 1023) * 4;
     from.x = rays[k]!;
     from.y = rays[k + 1]!;
     to.x = rays[k + 2]!;
     to.y = rays[k + 3]!;
     physics.rayCast(from, to, hit);
-  });
+  };
   let best = 1;
   const closest = (_f: unknown, _p: unknown, _n: unknown, fraction: number) => {
     best = fraction;
@@ -198,7 +199,7 @@ export default function motionBench(report: Report): void {
   };
   const p1 = new Vec2(0, 0);
   const p2 = new Vec2(0, 0);
-  const peer = time((i) => {
+  const castPeer = (i: number) => {
     const k = (i & 1023) * 4;
     p1.x = rays[k]!;
     p1.y = rays[k + 1]!;
@@ -206,28 +207,16 @@ export default function motionBench(report: Report): void {
     p2.y = rays[k + 3]!;
     best = 1;
     world.rayCast(p1, p2, closest);
-  });
+  };
+  const ours = time(castOurs);
+  const peer = time(castPeer);
   if (best > 1) throw new Error('unreachable');
   report.add('motion/PlanckAdapter.rayCast closest hit', 'ns/op', ours, {
     peer: 'planck World.rayCast',
     peerSamples: peer,
   });
-  const oursBytes = bytesPerOp((i) => {
-    const k = (i & 1023) * 4;
-    from.x = rays[k]!;
-    from.y = rays[k + 1]!;
-    to.x = rays[k + 2]!;
-    to.y = rays[k + 3]!;
-    physics.rayCast(from, to, hit);
-  });
-  const peerBytes = bytesPerOp((i) => {
-    const k = (i & 1023) * 4;
-    p1.x = rays[k]!;
-    p1.y = rays[k + 1]!;
-    p2.x = rays[k + 2]!;
-    p2.y = rays[k + 3]!;
-    world.rayCast(p1, p2, closest);
-  });
+  const oursBytes = bytesPerOp(castOurs);
+  const peerBytes = bytesPerOp(castPeer);
   report.add('motion/PlanckAdapter.rayCast allocation', 'bytes/op', [oursBytes], {
     goal: '0 bytes',
     met: (m) => m < 1,
