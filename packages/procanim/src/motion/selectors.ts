@@ -27,6 +27,17 @@ const end: Vec2Like = { x: 0, y: 0 };
 /** @internal */
 const anchor: Vec2Like = { x: 0, y: 0 };
 
+/** Throws unless the selector was given a physics adapter and a random function (checked once, at set-up). */
+function requirePhysicsAndRandom<H>(
+  where: string,
+  physics: PhysicsAdapter<H> | undefined,
+  random: unknown,
+): void {
+  if (!physics || typeof physics.rayCast !== 'function')
+    throw new Error(`${where}: 'physics' must be a PhysicsAdapter`);
+  if (typeof random !== 'function') throw new Error(`${where}: 'random' must be a function () => [0, 1)`);
+}
+
 function unitDown(down: Vec2Like | undefined, where: string): Vec2Like {
   const d = down ?? { x: 0, y: -1 };
   const len = Math.sqrt(d.x * d.x + d.y * d.y);
@@ -69,9 +80,7 @@ export interface GroundRayDef<H = unknown> extends SelectorPhysics<H> {
 export function groundRaySelector<H>(def: GroundRayDef<H>): TargetSelector {
   const where = 'groundRaySelector';
   const { physics, random, filter } = def;
-  if (!physics || typeof physics.rayCast !== 'function')
-    throw new Error(`${where}: 'physics' must be a PhysicsAdapter`);
-  if (typeof random !== 'function') throw new Error(`${where}: 'random' must be a function () => [0, 1)`);
+  requirePhysicsAndRandom(where, physics, random);
   const down = unitDown(def.down, where);
   const stride = nonNegative(where, 'stride', def.stride, 0.5);
   const spread = nonNegative(where, 'spread', def.spread, 0.25);
@@ -140,9 +149,7 @@ export interface ScoredSearchDef<H = unknown> extends SelectorPhysics<H> {
 export function scoredSearchSelector<H>(def: ScoredSearchDef<H>): TargetSelector {
   const where = 'scoredSearchSelector';
   const { physics, random, filter } = def;
-  if (!physics || typeof physics.rayCast !== 'function')
-    throw new Error(`${where}: 'physics' must be a PhysicsAdapter`);
-  if (typeof random !== 'function') throw new Error(`${where}: 'random' must be a function () => [0, 1)`);
+  requirePhysicsAndRandom(where, physics, random);
   const down = unitDown(def.down, where);
   const ix = def.ideal?.x ?? 0;
   const iy = def.ideal?.y ?? 0;
@@ -241,9 +248,7 @@ export interface NearestSurfaceDef<H = unknown> extends SelectorPhysics<H> {
 export function nearestSurfaceSelector<H>(def: NearestSurfaceDef<H>): TargetSelector {
   const where = 'nearestSurfaceSelector';
   const { physics, random, filter } = def;
-  if (!physics || typeof physics.rayCast !== 'function')
-    throw new Error(`${where}: 'physics' must be a PhysicsAdapter`);
-  if (typeof random !== 'function') throw new Error(`${where}: 'random' must be a function () => [0, 1)`);
+  requirePhysicsAndRandom(where, physics, random);
   const radius = def.radius === undefined ? -1 : nonNegative(where, 'radius', def.radius, 1);
   const rays = def.rays ?? 12;
   if (!Number.isInteger(rays) || rays < 1)
