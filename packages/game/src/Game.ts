@@ -82,6 +82,8 @@ export class Game {
   private readonly drawAt = { x: 0, y: 0 };
   private readonly pointerWorld = { x: 0, y: 0 };
   private lastTime = -1;
+  /** A jump press sampled on a frame that has not yet run a physics step. */
+  private jumpPending = false;
   private autoPaused = false;
   private playTime = 0;
 
@@ -134,6 +136,7 @@ export class Game {
     this.state = 'paused';
     this.autoPaused = auto;
     this.deps.input.clear();
+    this.jumpPending = false;
     this.deps.screens.show('paused');
   }
 
@@ -185,10 +188,14 @@ export class Game {
     const playing = this.state === 'playing';
     const frameDt = playing ? Math.min(Math.max(dt, 0), this.clock.maxFrameDelta) : 0;
     if (playing) {
+      // A press waits for the next physics step: a frame may run no step at all (a display faster than 60 Hz,
+      // timing jitter), and a press sampled then must not be lost.
+      if (input.jumpPressed) this.jumpPending = true;
       const steps = this.clock.advance(dt);
       for (let i = 0; i < steps; i++) {
+        input.jumpPressed = this.jumpPending;
+        this.jumpPending = false; // consumed by the first step (the controller buffers it)
         this.player.step(input, this.clock.step);
-        input.jumpPressed = false; // a press is consumed by the first step (the controller buffers it)
         this.world.step(this.clock.step);
         this.player.afterStep();
       }
