@@ -15,7 +15,6 @@ import { FixedStepClock } from './loop/FixedStepClock';
 import type { Input } from './loop/Input';
 import { createInputState } from './loop/InputState';
 import { UpdateTimer } from './loop/UpdateTimer';
-import { PlaceholderFigure } from './player/PlaceholderFigure';
 import { PlayerController } from './player/PlayerController';
 import type { PlayerFigure } from './player/PlayerFigure';
 import { Camera } from './render/Camera';
@@ -40,10 +39,10 @@ export interface GameDeps {
   /** Milliseconds, monotonic (`performance.now`). */
   now: () => number;
   /**
-   * Builds what draws the player. [default: the temporary {@link PlaceholderFigure}] The procedural rig plugs
-   * in here (`(c) => new RigFigure({ physics: new PlanckAdapter(c.world), ladders: c.level.ladders, … })`).
+   * Builds what draws the player: the procedural rig
+   * (`(c) => new RigFigure({ physics: new PlanckAdapter(c.world), ladders: c.level.ladders, … })`).
    */
-  createFigure?: (context: FigureContext) => PlayerFigure;
+  createFigure: (context: FigureContext) => PlayerFigure;
 }
 
 /** What a {@link PlayerFigure} may need: the physics world (foot ray casts), the body, the level, randomness. */
@@ -94,7 +93,7 @@ export class Game {
     this.camera = new Camera(level.width, level.height);
     const tiles = new TileLayer(level);
     const context: FigureContext = { world: this.world, player: this.player, level, random: deps.random };
-    this.figure = deps.createFigure ? deps.createFigure(context) : new PlaceholderFigure();
+    this.figure = deps.createFigure(context);
     this.worldLayer.addChild(tiles.view, this.figure.view);
     const exit = level.exit;
     this.lighting = new Lighting({

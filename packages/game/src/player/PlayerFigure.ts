@@ -1,8 +1,7 @@
 /**
  * What draws the player. The game calls {@link PlayerFigure.update} once per rendered frame with the body's
- * published {@link PlayerFrame}, and asks the figure where the hand is (the flashlight's origin). Today a
- * {@link PlaceholderFigure} implements it; the procedural rig (packages/game/src/player/rig/) will implement the
- * same interface and replace it in `Game` without other changes.
+ * published {@link PlayerFrame}, and asks the figure where the hand is (the flashlight's origin). The procedural
+ * rig (`RigFigure` in packages/game/src/player/rig/) implements it; `Game` knows only this interface.
  */
 import type { Container } from 'pixi.js';
 import type { Vec2Like } from 'procanim';
@@ -10,7 +9,7 @@ import type { PlayerFrame } from './PlayerFrame';
 
 /**
  * @example
- * const figure: PlayerFigure = new PlaceholderFigure(); // or the rig's RigFigure
+ * const figure: PlayerFigure = new RigFigure({ physics, ground, ladders, random });
  * world.addChild(figure.view);
  * figure.update(player.frame, drawAt, dt);
  * lighting.update(dt, { origin: figure.hand(hand), ... });
