@@ -3,7 +3,9 @@
  * blocks with a little per-tile variation, bevels where stone meets open air, and hairline cracks. Deterministic:
  * the variation comes from a hash of the tile's coordinates, so the same level always looks the same.
  */
+
 import type { Level } from '../level/Level';
+import { RUNG_FIRST, RUNG_SPACING, RUNG_THICKNESS } from '../level/ladderRungs';
 
 /** A 32-bit integer hash of a tile and a salt (a few rounds of xorshift-multiply), in [0, 1). */
 function hash(x: number, y: number, salt: number): number {
@@ -145,8 +147,9 @@ function drawLadders(
     const rail = Math.max(2, px * 0.1);
     rect(g, lx + w * 0.18, ly, rail, h, 0x4a3a2a);
     rect(g, lx + w * 0.82 - rail, ly, rail, h, 0x4a3a2a);
-    for (let ry = ly + px * 0.3; ry < ly + h; ry += px * 0.45)
-      rect(g, lx + w * 0.18, ry, w * 0.64, rail * 0.8, 0x5a4632);
+    const rung = Math.max(1.6, RUNG_THICKNESS * px);
+    for (let ry = ly + px * RUNG_FIRST; ry < ly + h; ry += px * RUNG_SPACING)
+      rect(g, lx + w * 0.18, ry, w * 0.64, rung, 0x5a4632);
   }
 }
 

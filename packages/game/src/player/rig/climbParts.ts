@@ -5,17 +5,8 @@
  */
 import { stepArc, type Target, type Transition } from 'procanim';
 import type { Rect } from '../../level/Level';
-import {
-  ANKLE_HEIGHT,
-  FOREARM,
-  MAX_BOB,
-  RUNG_FIRST,
-  RUNG_SPACING,
-  RUNG_THICKNESS,
-  SHIN,
-  THIGH,
-  UPPER_ARM,
-} from './proportions';
+import { RUNG_FIRST, RUNG_SPACING, RUNG_THICKNESS } from '../../level/ladderRungs';
+import { ANKLE_HEIGHT, FOREARM, MAX_BOB, SHIN, THIGH, UPPER_ARM } from './proportions';
 import { ARM_FAR, ARM_NEAR, CONTACT_RUNG, LEG_NEAR, type RigPose } from './RigPose';
 
 /** Seconds a hand or foot takes from rung to rung. */

@@ -33,11 +33,3 @@ export const LAMP_LENGTH = 0.13;
 export const LAMP_GRIP_GAP = 0.07;
 /** Distance from the near shoulder to the near hand while aiming (the elbow stays a little bent). */
 export const AIM_REACH = 0.42;
-
-/**
- * Ladder rungs as `drawLadders` (render/drawTiles.ts) paints them: the first rung's top 0.3 m below the ladder's
- * top, one every 0.45 m, 0.08 m thick.
- */
-export const RUNG_FIRST = 0.3;
-export const RUNG_SPACING = 0.45;
-export const RUNG_THICKNESS = 0.08;

@@ -1,8 +1,8 @@
 import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
+import { RUNG_FIRST, RUNG_SPACING, RUNG_THICKNESS } from '../../../level/ladderRungs';
 import { createPlayerFrame } from '../../PlayerFrame';
 import type { PlayerRig } from '../PlayerRig';
-import { RUNG_FIRST, RUNG_SPACING, RUNG_THICKNESS } from '../proportions';
 import { DT, FLOOR, rigWorld } from './rigWorld';
 
 /** Every joint, the torso, the lens and the soles, flattened. */
