@@ -75,25 +75,34 @@ function findSpot(): Spot {
   );
 }
 
-/** Mean luminance (0–255) of the 5×5 canvas pixels around each world point, read from the game's canvas. */
-function luminance(page: Page, points: { x: number; y: number }[]): Promise<number[]> {
-  return page.evaluate((pts) => {
-    const canvas = document.querySelector('canvas')!;
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const k = canvas.width / canvas.getBoundingClientRect().width; // device pixels per CSS pixel
-    return pts.map((p) => {
-      const s = window.__game!.toScreen(p.x, p.y);
-      const px = ctx.getImageData(Math.round(s.x * k) - 2, Math.round(s.y * k) - 2, 5, 5).data;
-      let sum = 0;
-      for (let i = 0; i < px.length; i += 4)
-        sum += 0.2126 * px[i]! + 0.7152 * px[i + 1]! + 0.0722 * px[i + 2]!;
-      return sum / 25;
-    });
-  }, points);
+/** Mean red, green and blue (0–255) of the `size`×`size` canvas pixels around each world point. */
+function meanRgb(page: Page, points: { x: number; y: number }[], size: number): Promise<number[][]> {
+  return page.evaluate(
+    ({ pts, n }) => {
+      const canvas = document.querySelector('canvas')!;
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const ctx = copy.getContext('2d')!;
+      ctx.drawImage(canvas, 0, 0);
+      const k = canvas.width / canvas.getBoundingClientRect().width; // device pixels per CSS pixel
+      const half = Math.floor(n / 2);
+      return pts.map((p) => {
+        const s = window.__game!.toScreen(p.x, p.y);
+        const d = ctx.getImageData(Math.round(s.x * k) - half, Math.round(s.y * k) - half, n, n).data;
+        const sum = [0, 0, 0];
+        for (let i = 0; i < d.length; i += 4) for (let c = 0; c < 3; c++) sum[c]! += d[i + c]!;
+        return sum.map((v) => v / (n * n));
+      });
+    },
+    { pts: points, n: size },
+  );
+}
+
+/** Mean luminance (0–255, Rec. 709 weights) of the 5×5 canvas pixels around each world point. */
+async function luminance(page: Page, points: { x: number; y: number }[]): Promise<number[]> {
+  const rgb = await meanRgb(page, points, 5);
+  return rgb.map(([r, g, b]) => 0.2126 * r! + 0.7152 * g! + 0.0722 * b!);
 }
 
 /** Moves the mouse onto world point `p` and waits until the beam has turned toward it. */
@@ -149,26 +158,10 @@ test.describe('the flashlight', () => {
     await page.waitForFunction(() => window.__game!.grounded);
     await frames(page, 90);
     await aimAt(page, { x: ex + 14, y: ey });
-    const rgb = await page.evaluate(
-      (p) => {
-        const canvas = document.querySelector('canvas')!;
-        const copy = document.createElement('canvas');
-        copy.width = canvas.width;
-        copy.height = canvas.height;
-        const ctx = copy.getContext('2d')!;
-        ctx.drawImage(canvas, 0, 0);
-        const k = canvas.width / canvas.getBoundingClientRect().width;
-        const s = window.__game!.toScreen(p.x, p.y);
-        const d = ctx.getImageData(Math.round(s.x * k) - 8, Math.round(s.y * k) - 8, 16, 16).data;
-        const sum = [0, 0, 0];
-        for (let i = 0; i < d.length; i += 4) for (let c = 0; c < 3; c++) sum[c]! += d[i + c]!;
-        return sum.map((v) => v / 256);
-      },
-      { x: ex + 0.4, y: ey + 1.2 },
-    );
+    const [rgb] = await meanRgb(page, [{ x: ex + 0.4, y: ey + 1.2 }], 16);
     await page.screenshot({ path: 'tests/screenshots/light-exit.png' });
     const [r, g, b] = rgb as [number, number, number];
-    expect(g, `exit rgb ${rgb.map((v) => v.toFixed(1)).join(', ')}`).toBeGreaterThan(1.3 * Math.max(r, b));
+    expect(g, `exit rgb ${rgb!.map((v) => v.toFixed(1)).join(', ')}`).toBeGreaterThan(1.3 * Math.max(r, b));
   });
 });
 
